@@ -1,0 +1,2 @@
+# Host-only tools: demos, the coop-plan JSON tool, benchmarks.
+add_subdirectory(tools)

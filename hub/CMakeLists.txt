@@ -1,0 +1,1 @@
+# The negotiation hub (Linux, Pi-class boards).
