@@ -15,8 +15,8 @@ using LinearJacobian = Eigen::Matrix<Scalar, 3, Model::kDof>;  // 3 x kDof
 /// 6 x kDof Jacobian of base-frame point p moved by joints 1..last_joint.
 /// Precondition: forwardKinematics(data, q) was called; 1 <= last_joint <= kDof.
 template <typename Scalar, typename Model>
-void pointJacobian(const KinematicsData<Scalar, Model>& data, int last_joint,
-                   const Vec3<Scalar>& p, Jacobian<Scalar, Model>& J) {
+void pointJacobian(const KinematicsData<Scalar, Model>& data, int last_joint, const Vec3<Scalar>& p,
+                   Jacobian<Scalar, Model>& J) {
   for (int i = 0; i < Model::kDof; ++i) {
     if (i < last_joint) {
       const Transform<Scalar>& f = data.frames[static_cast<std::size_t>(i + 1)];

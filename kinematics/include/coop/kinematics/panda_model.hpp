@@ -52,14 +52,13 @@ struct PandaModel {
                                                   -2.8973, -0.0175, -2.8973};
   static constexpr std::array<double, kDof> kQMax{2.8973, 1.7628, 2.8973, -0.0698,
                                                   2.8973, 3.7525, 2.8973};
-  static constexpr std::array<double, kDof> kQdotMax{2.175, 2.175, 2.175, 2.175,
-                                                     2.61,  2.61,  2.61};
+  static constexpr std::array<double, kDof> kQdotMax{2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61};
   /// Acceleration limits [rad/s^2] (Franka's published figures).
   static constexpr std::array<double, kDof> kQddotMax{15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0};
 
   /// The ready pose of Franka's examples; the paper's q_mpb.
-  static constexpr std::array<double, kDof> kQReady{0.0, -kPi / 4.0, 0.0, -3.0 * kPi / 4.0,
-                                                    0.0, kPi / 2.0, kPi / 4.0};
+  static constexpr std::array<double, kDof> kQReady{0.0, -kPi / 4.0, 0.0,      -3.0 * kPi / 4.0,
+                                                    0.0, kPi / 2.0,  kPi / 4.0};
 
   /// DH frames whose origins are the elbow and wrist points of interest.
   static constexpr int kElbowFrame = 4;

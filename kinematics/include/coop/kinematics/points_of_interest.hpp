@@ -17,10 +17,14 @@ inline constexpr std::array<Poi, kPoiCount> kAllPois{Poi::kObject, Poi::kGripper
 
 constexpr const char* toString(Poi poi) {
   switch (poi) {
-    case Poi::kObject: return "object";
-    case Poi::kGripper: return "gripper";
-    case Poi::kWrist: return "wrist";
-    case Poi::kElbow: return "elbow";
+    case Poi::kObject:
+      return "object";
+    case Poi::kGripper:
+      return "gripper";
+    case Poi::kWrist:
+      return "wrist";
+    case Poi::kElbow:
+      return "elbow";
   }
   return "unknown";
 }
@@ -30,9 +34,12 @@ template <typename Model = PandaModel>
 constexpr int poiLastJoint(Poi poi) {
   switch (poi) {
     case Poi::kObject:
-    case Poi::kGripper: return Model::kDof;
-    case Poi::kWrist: return Model::kWristFrame;
-    case Poi::kElbow: return Model::kElbowFrame;
+    case Poi::kGripper:
+      return Model::kDof;
+    case Poi::kWrist:
+      return Model::kWristFrame;
+    case Poi::kElbow:
+      return Model::kElbowFrame;
   }
   return Model::kDof;
 }
@@ -42,19 +49,22 @@ template <typename Scalar, typename Model>
 Vec3<Scalar> poiPosition(const KinematicsData<Scalar, Model>& data,
                          const Transform<Scalar>& ee_T_obj, Poi poi) {
   switch (poi) {
-    case Poi::kObject: return objectPose(data, ee_T_obj).p;
-    case Poi::kGripper: return data.tcp.p;
-    case Poi::kWrist: return data.frames[static_cast<std::size_t>(Model::kWristFrame)].p;
-    case Poi::kElbow: return data.frames[static_cast<std::size_t>(Model::kElbowFrame)].p;
+    case Poi::kObject:
+      return objectPose(data, ee_T_obj).p;
+    case Poi::kGripper:
+      return data.tcp.p;
+    case Poi::kWrist:
+      return data.frames[static_cast<std::size_t>(Model::kWristFrame)].p;
+    case Poi::kElbow:
+      return data.frames[static_cast<std::size_t>(Model::kElbowFrame)].p;
   }
   return data.tcp.p;
 }
 
 /// 3 x kDof translational Jacobian J_v of a POI.
 template <typename Scalar, typename Model>
-void poiLinearJacobian(const KinematicsData<Scalar, Model>& data,
-                       const Transform<Scalar>& ee_T_obj, Poi poi,
-                       LinearJacobian<Scalar, Model>& Jv) {
+void poiLinearJacobian(const KinematicsData<Scalar, Model>& data, const Transform<Scalar>& ee_T_obj,
+                       Poi poi, LinearJacobian<Scalar, Model>& Jv) {
   pointLinearJacobian(data, poiLastJoint<Model>(poi), poiPosition(data, ee_T_obj, poi), Jv);
 }
 
