@@ -6,6 +6,7 @@
 #include "coop/kinematics/points_of_interest.hpp"
 #include "coop/kinematics/pose_error.hpp"
 #include "coop/kinematics/pose_mean.hpp"
+#include "coop/kinematics/sincos.hpp"
 #include "coop/kinematics/so3.hpp"
 #include "coop/kinematics/status.hpp"
 #include "coop/kinematics/transform.hpp"

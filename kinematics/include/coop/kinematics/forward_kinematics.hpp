@@ -1,11 +1,12 @@
 #pragma once
 // Forward kinematics of a DH model: all frames 1..kDof, the flange and the TCP
-// in one pass, with sin/cos of each joint evaluated once.
+// in one pass, with sin/cos of each joint evaluated once (branch-free sinCos).
 
 #include <array>
 #include <cmath>
 
 #include "coop/kinematics/panda_model.hpp"
+#include "coop/kinematics/sincos.hpp"
 #include "coop/kinematics/transform.hpp"
 
 namespace coop {
@@ -39,8 +40,9 @@ void forwardKinematics(KinematicsData<Scalar, Model>& data, const JointVector<Sc
   data.frames[0] = Transform<Scalar>::identity();
   for (int i = 0; i < Model::kDof; ++i) {
     const DhRow& dh = Model::kDh[static_cast<std::size_t>(i)];
-    const Scalar ct = std::cos(q(i));
-    const Scalar st = std::sin(q(i));
+    Scalar st;
+    Scalar ct;
+    sinCos(q(i), st, ct);
     const Scalar ca = Scalar(dh.cos_alpha);
     const Scalar sa = Scalar(dh.sin_alpha);
     const Scalar d = Scalar(dh.d);

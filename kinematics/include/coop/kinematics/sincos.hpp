@@ -1,0 +1,63 @@
+#pragma once
+// Branch-free sine and cosine for joint angles. The C library's sin/cos take
+// different paths (and instruction counts) for different arguments and differ
+// between glibc and newlib; this kernel runs the same instructions for every
+// |x| below a few thousand radians and gives the same bits on every IEEE target
+// built without fused multiply-add. Accuracy: about 1 ulp for |x| <= 2 pi.
+
+#include <type_traits>
+
+namespace coop {
+
+namespace sincos_detail {
+// Minimax kernels on [-pi/4, pi/4] (fdlibm's __kernel_sin / __kernel_cos).
+constexpr double kS1 = -1.66666666666666324348e-01;
+constexpr double kS2 = 8.33333333332248946124e-03;
+constexpr double kS3 = -1.98412698298579493134e-04;
+constexpr double kS4 = 2.75573137070700676789e-06;
+constexpr double kS5 = -2.50507602534068634195e-08;
+constexpr double kS6 = 1.58969099521155010221e-10;
+constexpr double kC1 = 4.16666666666666019037e-02;
+constexpr double kC2 = -1.38888888888741095749e-03;
+constexpr double kC3 = 2.48015872894767294178e-05;
+constexpr double kC4 = -2.75573143513906633035e-07;
+constexpr double kC5 = 2.08757232129817482790e-09;
+constexpr double kC6 = -1.13596475577881948265e-11;
+constexpr double kTwoOverPi = 6.36619772367581382433e-01;
+// pi/2 split in three parts (Cody-Waite), each exact in its leading bits.
+constexpr double kPio2Hi = 1.57079632673412561417e+00;
+constexpr double kPio2Mid = 6.07710050630396597660e-11;
+constexpr double kPio2Lo = 2.02226624879595063154e-21;
+}  // namespace sincos_detail
+
+/// Writes sin(x) and cos(x). Precondition: x finite and |x| < 1e5.
+template <typename Scalar>
+void sinCos(Scalar x, Scalar& s, Scalar& c) {
+  using namespace sincos_detail;
+  static_assert(std::is_floating_point<Scalar>::value, "sinCos needs a floating-point type");
+  // Round x * 2/pi to the nearest integer without a branch or a libm call:
+  // adding 1.5 * 2^(mantissa bits) pushes the fraction out of the mantissa.
+  const Scalar magic =
+      std::is_same<Scalar, float>::value ? Scalar(12582912.0f) : Scalar(6755399441055744.0);
+  const Scalar shifted = x * Scalar(kTwoOverPi) + magic;
+  const Scalar k = shifted - magic;
+  const Scalar r = ((x - k * Scalar(kPio2Hi)) - k * Scalar(kPio2Mid)) - k * Scalar(kPio2Lo);
+  const Scalar z = r * r;
+  const Scalar ps =
+      Scalar(kS2) + z * (Scalar(kS3) + z * (Scalar(kS4) + z * (Scalar(kS5) + z * Scalar(kS6))));
+  const Scalar sin_r = r + r * z * (Scalar(kS1) + z * ps);
+  const Scalar pc =
+      Scalar(kC1) +
+      z * (Scalar(kC2) +
+           z * (Scalar(kC3) + z * (Scalar(kC4) + z * (Scalar(kC5) + z * Scalar(kC6)))));
+  const Scalar cos_r = Scalar(1) - Scalar(0.5) * z + z * z * pc;
+  // Quadrant k mod 4 selects (sin, cos) among (s, c), (c, -s), (-s, -c), (-c, s),
+  // through constant tables instead of branches.
+  const int quadrant = static_cast<int>(static_cast<long long>(k) & 3);
+  static constexpr signed char kSinFromSin[4] = {1, 0, -1, 0};
+  static constexpr signed char kSinFromCos[4] = {0, 1, 0, -1};
+  s = Scalar(kSinFromSin[quadrant]) * sin_r + Scalar(kSinFromCos[quadrant]) * cos_r;
+  c = Scalar(kSinFromSin[quadrant]) * cos_r - Scalar(kSinFromCos[quadrant]) * sin_r;
+}
+
+}  // namespace coop
