@@ -48,3 +48,26 @@ TEST(SinCos, IsExactAtZeroAndKeepsSignsAtQuadrantEdges) {
 
 }  // namespace
 }  // namespace coop
+
+namespace coop {
+namespace {
+
+TEST(SinCos, ArrayVersionGivesTheScalarVersionsBits) {
+  Eigen::Array<double, 7, 1> x;
+  Eigen::Array<double, 7, 1> s;
+  Eigen::Array<double, 7, 1> c;
+  for (int i = -3000; i <= 3000; ++i) {
+    for (int k = 0; k < 7; ++k) x(k) = i * 0.0023 + k * 0.91 - 3.0;
+    sinCosArray(x, s, c);
+    for (int k = 0; k < 7; ++k) {
+      double ss;
+      double cc;
+      sinCos(x(k), ss, cc);
+      ASSERT_EQ(s(k) + 0.0, ss + 0.0) << x(k);  // + 0.0 folds -0 into +0
+      ASSERT_EQ(c(k) + 0.0, cc + 0.0) << x(k);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace coop

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "coop/kinematics/panda_model.hpp"
 #include "coop/kinematics/sincos.hpp"
@@ -33,33 +34,75 @@ Transform<Scalar> lastFrameToTcp() {
   return t;
 }
 
+namespace detail {
+
+/// Joint I's frame from frame I-1. R RotX(alpha) has columns (R0, Y, Z); the
+/// DH constants are compile-time, so the multiples of pi/2 in alpha and the
+/// zeros in a and d cost no arithmetic.
+template <typename Scalar, typename Model, std::size_t I>
+void forwardJoint(KinematicsData<Scalar, Model>& data,
+                  const Eigen::Array<Scalar, Model::kDof, 1>& sin_q,
+                  const Eigen::Array<Scalar, Model::kDof, 1>& cos_q) {
+  constexpr DhRow kRow = Model::kDh[I];
+  const Transform<Scalar>& prev = data.frames[I];
+  Transform<Scalar>& next = data.frames[I + 1];
+  const Scalar st = sin_q(static_cast<Eigen::Index>(I));
+  const Scalar ct = cos_q(static_cast<Eigen::Index>(I));
+  const auto R0 = prev.R.col(0);
+  Vec3<Scalar> Y;
+  Vec3<Scalar> Z;
+  if constexpr (kRow.cos_alpha == 1.0 && kRow.sin_alpha == 0.0) {
+    Y = prev.R.col(1);
+    Z = prev.R.col(2);
+  } else if constexpr (kRow.cos_alpha == 0.0 && kRow.sin_alpha == 1.0) {
+    Y = prev.R.col(2);
+    Z = -prev.R.col(1);
+  } else if constexpr (kRow.cos_alpha == 0.0 && kRow.sin_alpha == -1.0) {
+    Y = -prev.R.col(2);
+    Z = prev.R.col(1);
+  } else {
+    const Scalar ca = Scalar(kRow.cos_alpha);
+    const Scalar sa = Scalar(kRow.sin_alpha);
+    Y = ca * prev.R.col(1) + sa * prev.R.col(2);
+    Z = ca * prev.R.col(2) - sa * prev.R.col(1);
+  }
+  // RotZ(theta): (R0 ct + Y st, Y ct - R0 st, Z); TransX(a) then TransZ(d).
+  next.R.col(0) = ct * R0 + st * Y;
+  next.R.col(1) = ct * Y - st * R0;
+  next.R.col(2) = Z;
+  next.p = prev.p;
+  if constexpr (kRow.a != 0.0) next.p += Scalar(kRow.a) * R0;
+  if constexpr (kRow.d != 0.0) next.p += Scalar(kRow.d) * Z;
+}
+
+template <typename Scalar, typename Model, std::size_t... I>
+void forwardJoints(KinematicsData<Scalar, Model>& data, const JointVector<Scalar, Model>& q,
+                   std::index_sequence<I...>) {
+  using Array = Eigen::Array<Scalar, Model::kDof, 1>;
+  Array sin_q;
+  Array cos_q;
+  sinCosArray(Array(q.array()), sin_q, cos_q);
+  (forwardJoint<Scalar, Model, I>(data, sin_q, cos_q), ...);
+}
+
+}  // namespace detail
+
 /// Computes data.frames, data.flange and data.tcp for joint positions q [rad].
 /// Precondition: q finite (not checked here; the planner validates its inputs).
 template <typename Scalar, typename Model>
 void forwardKinematics(KinematicsData<Scalar, Model>& data, const JointVector<Scalar, Model>& q) {
   data.frames[0] = Transform<Scalar>::identity();
-  for (int i = 0; i < Model::kDof; ++i) {
-    const DhRow& dh = Model::kDh[static_cast<std::size_t>(i)];
-    Scalar st;
-    Scalar ct;
-    sinCos(q(i), st, ct);
-    const Scalar ca = Scalar(dh.cos_alpha);
-    const Scalar sa = Scalar(dh.sin_alpha);
-    const Scalar d = Scalar(dh.d);
-    // Local transform RotX(alpha) TransX(a) RotZ(theta) TransZ(d).
-    Mat3<Scalar> r;
-    r << ct, -st, Scalar(0), st * ca, ct * ca, -sa, st * sa, ct * sa, ca;
-    const Vec3<Scalar> t(Scalar(dh.a), -sa * d, ca * d);
-    const Transform<Scalar>& prev = data.frames[static_cast<std::size_t>(i)];
-    Transform<Scalar>& next = data.frames[static_cast<std::size_t>(i + 1)];
-    next.R.noalias() = prev.R * r;
-    next.p.noalias() = prev.R * t;
-    next.p += prev.p;
-  }
+  detail::forwardJoints(data, q, std::make_index_sequence<static_cast<std::size_t>(Model::kDof)>{});
   const Transform<Scalar>& last = data.frames[static_cast<std::size_t>(Model::kDof)];
   data.flange.R = last.R;
   data.flange.p = last.p + Scalar(Model::kFlangeOffset) * last.R.col(2);
-  data.tcp = last * lastFrameToTcp<Scalar, Model>();
+  // TCP = flange * TransZ(hand offset) * RotZ(hand yaw).
+  const Scalar cy = Scalar(Model::kHandYawCos);
+  const Scalar sy = Scalar(Model::kHandYawSin);
+  data.tcp.R.col(0) = cy * last.R.col(0) + sy * last.R.col(1);
+  data.tcp.R.col(1) = cy * last.R.col(1) - sy * last.R.col(0);
+  data.tcp.R.col(2) = last.R.col(2);
+  data.tcp.p = data.flange.p + Scalar(Model::kHandOffset) * last.R.col(2);
 }
 
 }  // namespace coop

@@ -46,6 +46,8 @@ struct PandaModel {
   /// TCP = flange * TransZ(kHandOffset) * RotZ(kHandYaw) (Franka Hand).
   static constexpr double kHandOffset = 0.1034;
   static constexpr double kHandYaw = -kPi / 4.0;
+  static constexpr double kHandYawCos = 0.70710678118654752440;   ///< cos(kHandYaw)
+  static constexpr double kHandYawSin = -0.70710678118654752440;  ///< sin(kHandYaw)
 
   /// Joint position limits [rad] and velocity limits [rad/s].
   static constexpr std::array<double, kDof> kQMin{-2.8973, -1.7628, -2.8973, -3.0718,

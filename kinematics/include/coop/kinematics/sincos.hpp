@@ -7,6 +7,8 @@
 
 #include <type_traits>
 
+#include <Eigen/Core>
+
 namespace coop {
 
 namespace sincos_detail {
@@ -58,6 +60,40 @@ void sinCos(Scalar x, Scalar& s, Scalar& c) {
   static constexpr signed char kSinFromCos[4] = {0, 1, 0, -1};
   s = Scalar(kSinFromSin[quadrant]) * sin_r + Scalar(kSinFromCos[quadrant]) * cos_r;
   c = Scalar(kSinFromSin[quadrant]) * cos_r - Scalar(kSinFromCos[quadrant]) * sin_r;
+}
+
+/// sinCos for every coefficient of a fixed-size array at once (vectorised by
+/// Eigen). The same kernel and the same bits as the scalar version.
+template <typename Derived>
+void sinCosArray(const Eigen::ArrayBase<Derived>& x, Eigen::ArrayBase<Derived>& s_out,
+                 Eigen::ArrayBase<Derived>& c_out) {
+  using namespace sincos_detail;
+  using Scalar = typename Derived::Scalar;
+  using Array = typename Derived::PlainObject;
+  const Scalar magic =
+      std::is_same<Scalar, float>::value ? Scalar(12582912.0f) : Scalar(6755399441055744.0);
+  const Array k = (x * Scalar(kTwoOverPi) + magic) - magic;
+  const Array r = ((x - k * Scalar(kPio2Hi)) - k * Scalar(kPio2Mid)) - k * Scalar(kPio2Lo);
+  const Array z = r * r;
+  const Array ps =
+      Scalar(kS2) + z * (Scalar(kS3) + z * (Scalar(kS4) + z * (Scalar(kS5) + z * Scalar(kS6))));
+  const Array sin_r = r + r * z * (Scalar(kS1) + z * ps);
+  const Array pc =
+      Scalar(kC1) +
+      z * (Scalar(kC2) +
+           z * (Scalar(kC3) + z * (Scalar(kC4) + z * (Scalar(kC5) + z * Scalar(kC6)))));
+  const Array cos_r = Scalar(1) - Scalar(0.5) * z + z * z * pc;
+  // Quadrant k mod 4 as 0/1 arithmetic, no branch: odd = k mod 2 swaps sin and
+  // cos, m = floor(k / 2) flips both signs when odd. floor(y / 2) of an integer
+  // y is round(y / 2 - 1/4), by the same magic-number rounding.
+  const Array m = (k * Scalar(0.5) - Scalar(0.25) + magic) - magic;
+  const Array odd = k - Scalar(2) * m;
+  const Array m_odd = m - Scalar(2) * ((m * Scalar(0.5) - Scalar(0.25) + magic) - magic);
+  const Array flip = Scalar(1) - Scalar(2) * m_odd;
+  const Array even = Scalar(1) - odd;
+  // sin x = flip * (even sin_r + odd cos_r); cos x = flip * (even cos_r - odd sin_r).
+  s_out = flip * (even * sin_r + odd * cos_r);
+  c_out = flip * (even * cos_r - odd * sin_r);
 }
 
 }  // namespace coop

@@ -1,0 +1,87 @@
+#pragma once
+// Fixed-size Cholesky factorisation and triangular solves for the planner's
+// 6x6 and 7x7 systems. Sizes are compile-time, there are no blocking paths or
+// pivoting decisions, so each call runs the same instructions; Eigen's LLT
+// routes matrix right-hand sides through its blocked solvers, which is several
+// times slower at these sizes.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "coop/kinematics/types.hpp"
+
+namespace coop {
+
+/// A = L L^T for a symmetric positive definite N x N matrix (only its lower
+/// triangle is read). A pivot that rounding makes non-positive is floored at
+/// the smallest normal number, so the factor stays finite.
+template <typename Scalar, int N>
+class FixedCholesky {
+ public:
+  using Matrix = Eigen::Matrix<Scalar, N, N>;
+  using Vector = Eigen::Matrix<Scalar, N, 1>;
+
+  void compute(const Matrix& A) {
+    for (int j = 0; j < N; ++j) {
+      Scalar d = A(j, j);
+      for (int k = 0; k < j; ++k) d -= L_(j, k) * L_(j, k);
+      d = std::sqrt(std::max(d, std::numeric_limits<Scalar>::min()));
+      L_(j, j) = d;
+      inv_diag_(j) = Scalar(1) / d;
+      for (int i = j + 1; i < N; ++i) {
+        Scalar s = A(i, j);
+        for (int k = 0; k < j; ++k) s -= L_(i, k) * L_(j, k);
+        L_(i, j) = s * inv_diag_(j);
+      }
+    }
+  }
+
+  /// x := L^-1 x, for each column of x.
+  template <int Cols>
+  void forwardSubstitute(Eigen::Matrix<Scalar, N, Cols>& x) const {
+    for (int c = 0; c < x.cols(); ++c) {
+      for (int i = 0; i < N; ++i) {
+        Scalar s = x(i, c);
+        for (int k = 0; k < i; ++k) s -= L_(i, k) * x(k, c);
+        x(i, c) = s * inv_diag_(i);
+      }
+    }
+  }
+
+  /// x := L^-T x.
+  void backSubstitute(Vector& x) const {
+    for (int i = N - 1; i >= 0; --i) {
+      Scalar s = x(i);
+      for (int k = i + 1; k < N; ++k) s -= L_(k, i) * x(k);
+      x(i) = s * inv_diag_(i);
+    }
+  }
+
+  /// Solves A x = b.
+  Vector solve(const Vector& b) const {
+    Vector x = b;
+    forwardSubstitute(x);
+    backSubstitute(x);
+    return x;
+  }
+
+  const Matrix& matrixL() const { return L_; }  ///< lower triangle holds L
+
+ private:
+  Matrix L_ = Matrix::Zero();
+  Vector inv_diag_ = Vector::Zero();
+};
+
+/// lower(H.topLeft(N, N)) += R^T R for an M x N block R (the upper triangle
+/// is not touched).
+template <typename Scalar, int M, int N, typename RDerived, typename HDerived>
+void addGramLower(const Eigen::MatrixBase<RDerived>& R, Eigen::MatrixBase<HDerived>& H) {
+  static_assert(RDerived::RowsAtCompileTime == M && RDerived::ColsAtCompileTime == N, "block size");
+  const Eigen::Matrix<Scalar, M, N> B = R;
+  for (int c = 0; c < N; ++c) {
+    for (int r = c; r < N; ++r) H(r, c) += B.col(r).dot(B.col(c));
+  }
+}
+
+}  // namespace coop

@@ -1,0 +1,93 @@
+#pragma once
+// GroupOptim, the paper's Algorithm 2 (lines 6-17): under the agreed object
+// pose T_obj_d, N steps of q += qdot dt with the equality-constrained solution
+// of Eq. (11): qdot = Gamma^-1 (Theta + J^T lambda) (12), Gamma and Theta of
+// Eq. (13) with Theta = sum J^T W2 v_obs + W3 qdot_mpb (the paper prints W3 qdot_d:
+// a typo), lambda of (14) with the damped 6x6 inverse (damping.hpp), and
+// xdot_d = K_trp x~(T_obj_d, T_obj(q)). POIs: gripper, wrist, elbow (the object
+// is left out: its motion is fixed by the agreement).
+
+#include "coop/planner/damping.hpp"
+#include "coop/planner/planner_terms.hpp"
+#include "coop/planner/validation.hpp"
+
+namespace coop {
+
+/// The first POI index GroupOptim uses (kAllPois: object, gripper, wrist, elbow).
+inline constexpr int kGroupFirstPoi = 1;
+
+/// Plans the reference under the agreement w_T_obj_d (world frame), starting
+/// from q_now. Returns kOk and fills `out`, or an error status and leaves
+/// `out` untouched; the input checks are those of localOptim.
+template <typename Scalar, typename Model>
+Status groupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
+                  PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q_now,
+                  const Transform<Scalar>& w_T_obj_d,
+                  const ObstacleSet<Scalar, kMaxObstacles>& w_obstacles,
+                  GroupResult<Scalar, Model>& out) {
+  constexpr int kDof = Model::kDof;
+  static_assert(kDof > 0, "a model has joints");
+  const Status input = firstError({validateParams(params), validateSetup(robot),
+                                   validateJoints<Scalar, Model>(q_now, params.q_tolerance),
+                                   validateTransform(w_T_obj_d), validateObstacles(w_obstacles)});
+  if (input != Status::kOk) return input;
+
+  detail::prepare(params, robot, w_obstacles, ws);
+  const Transform<Scalar> b_T_obj_d = robot.w_T_b.inverse() * w_T_obj_d;
+  const Scalar dt = params.dt_itr;
+  const int steps = params.steps();
+  GroupResult<Scalar, Model> result;
+  JointVector<Scalar, Model> q = q_now.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+  int step = 0;
+  for (; step < steps; ++step) {
+    detail::evaluateKinematics(robot, ws, q);
+    for (int j = kGroupFirstPoi; j < kPoiCount; ++j) {
+      detail::evaluatePoi(params, ws, j, result.convergence.switches);
+    }
+    result.limit_active = detail::evaluateLimits(params, ws, q) || result.limit_active;
+    // A = Gamma, b = Theta (Eq. 13): the POI rows only, no transport rows.
+    detail::assembleSystem<Scalar, Model, kTransportRows + 3 * kGroupFirstPoi>(params, ws, q);
+    ws.xdot.noalias() = params.K_trp * poseError(b_T_obj_d, ws.b_T_obj);
+
+    // Gamma = L L^T. With Y = L^-1 J^T and z = L^-1 Theta:
+    // M = J Gamma^-1 J^T = Y^T Y, J Gamma^-1 Theta = Y^T z, qdot = L^-T (z + Y lambda).
+    ws.chol.compute(ws.A);
+    ws.Y = ws.J_obj.transpose();
+    ws.chol.forwardSubstitute(ws.Y);
+    JointVector<Scalar, Model> z = ws.b;
+    ws.chol.forwardSubstitute(z);
+    Mat6<Scalar> M = Mat6<Scalar>::Zero();
+    addGramLower<Scalar, kDof, 6>(ws.Y, M);
+    const Vec6<Scalar> r = ws.xdot - ws.Y.transpose() * z;
+
+    Mat6<Scalar> G = Mat6<Scalar>::Zero();
+    addGramLower<Scalar, kDof, 6>(ws.J_obj.transpose(), G);
+    G.template triangularView<Eigen::StrictlyUpper>() = G.transpose();
+    const Scalar sigma2 = detail::smallestEigenvalue(G, ws.sigma_vector, step == 0);
+    const Scalar mu2 = detail::dampingMuSquared(sigma2, params.damping_sigma);
+    result.damped = result.damped || (mu2 > Scalar(0));
+    M.diagonal().array() += mu2;
+    ws.chol6.compute(M);
+    const Vec6<Scalar> lambda = ws.chol6.solve(r);
+    ws.qdot = z + ws.Y * lambda;
+    ws.chol.backSubstitute(ws.qdot);
+
+    detail::addJointCosts(params, ws, kGroupFirstPoi, dt, result.cost);
+    result.clamped = detail::integrateClamped(ws, dt, q) || result.clamped;
+    if (params.early_exit_qdot > Scalar(0) && ws.qdot.norm() < params.early_exit_qdot) {
+      ++step;
+      break;
+    }
+  }
+  if (!q.allFinite() || !ws.qdot.allFinite()) return Status::kNonFinite;
+  forwardKinematics(ws.kin, q);
+  result.q_d = q;
+  result.w_T_obj = robot.w_T_b * (ws.kin.tcp * robot.ee_T_obj);
+  result.convergence.last_qdot = ws.qdot.norm();
+  result.convergence.steps = step;
+  result.limit_active = result.limit_active || result.clamped;
+  out = result;
+  return Status::kOk;
+}
+
+}  // namespace coop

@@ -1,0 +1,272 @@
+#pragma once
+// The terms of the velocity-level problems (Eq. 1 and Eq. 11) at one iterate,
+// shared by LocalOptim and GroupOptim. Every (POI, obstacle) pair over the
+// whole obstacle capacity, and every joint-limit term, is evaluated in every
+// step, with a zero weight when inactive, so the instruction count does not
+// depend on the input.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Cholesky>
+
+#include "coop/kinematics/pose_error.hpp"
+#include "coop/planner/params.hpp"
+#include "coop/planner/results.hpp"
+#include "coop/planner/robot_setup.hpp"
+#include "coop/planner/workspace.hpp"
+
+namespace coop::detail {
+
+/// Smoothstep h(x) = 3x^2 - 2x^3 on [0, 1], 0 below, 1 above (branch-free).
+template <typename Scalar>
+Scalar smoothstep(Scalar x) {
+  x = std::min(std::max(x, Scalar(0)), Scalar(1));
+  return x * x * (Scalar(3) - Scalar(2) * x);
+}
+
+template <typename Derived>
+auto smoothstepArray(const Eigen::ArrayBase<Derived>& x) {
+  using Scalar = typename Derived::Scalar;
+  const auto c = x.max(Scalar(0)).min(Scalar(1)).eval();
+  return (c * c * (Scalar(3) - Scalar(2) * c)).eval();
+}
+
+/// Per-call constants and the obstacles moved into the robot's base frame.
+template <typename Scalar, typename Model>
+void prepare(const Params<Scalar, Model>& params, const RobotSetup<Scalar>& robot,
+             const ObstacleSet<Scalar, kMaxObstacles>& w_obstacles,
+             PlannerWorkspace<Scalar, Model>& ws) {
+  ws.L1t = params.W1.llt().matrixU();
+  ws.Lobs_t = params.W_obs.llt().matrixU();
+  // Diagonal weights (the paper's scalars) whiten by a row scaling instead of
+  // a triangular product: a property of the parameters, fixed for the call.
+  ws.w1_diagonal =
+      (ws.L1t - Mat6<Scalar>(ws.L1t.diagonal().asDiagonal())).cwiseAbs().maxCoeff() == Scalar(0);
+  ws.wobs_diagonal =
+      (ws.Lobs_t - Mat3<Scalar>(ws.Lobs_t.diagonal().asDiagonal())).cwiseAbs().maxCoeff() ==
+      Scalar(0);
+  ws.Lobs_tK.noalias() = ws.Lobs_t * params.K_obs;
+  ws.Q_obs.noalias() = ws.Lobs_tK.transpose() * ws.Lobs_tK;
+  const Mat3<Scalar> Q_iso = Scalar(ws.Q_obs.trace() / Scalar(3)) * Mat3<Scalar>::Identity();
+  ws.q_obs_isotropic = (ws.Q_obs - Q_iso).cwiseAbs().maxCoeff() == Scalar(0);
+  ws.W3_K_mpb.noalias() = params.W3 * params.K_mpb;
+  for (int i = 0; i < Model::kDof; ++i) {
+    ws.q_lo(i) = Scalar(Model::kQMin[static_cast<std::size_t>(i)]);
+    ws.q_hi(i) = Scalar(Model::kQMax[static_cast<std::size_t>(i)]);
+  }
+  const Transform<Scalar> b_T_w = robot.w_T_b.inverse();
+  for (int k = 0; k < PlannerWorkspace<Scalar, Model>::kSlots; ++k) {
+    const auto slot = static_cast<std::size_t>(k);
+    const bool live = slot < w_obstacles.size;
+    const Obstacle<Scalar> o =
+        live ? w_obstacles.items[slot].transformed(b_T_w) : Obstacle<Scalar>{};
+    ws.ox(k) = live ? o.p.x() : Scalar(0);
+    ws.oy(k) = live ? o.p.y() : Scalar(0);
+    ws.oz(k) = live ? o.p.z() : Scalar(0);
+    // A point is a line without direction: the along-line part vanishes with u = 0.
+    const bool line = live && o.kind == ObstacleKind::kLine;
+    ws.ux(k) = line ? o.dir.x() : Scalar(0);
+    ws.uy(k) = line ? o.dir.y() : Scalar(0);
+    ws.uz(k) = line ? o.dir.z() : Scalar(0);
+    ws.in_use(k) = live ? Scalar(1) : Scalar(0);
+  }
+  for (auto& a : ws.was_active) a.setZero();
+  ws.R.setZero();
+  ws.t.setZero();
+  ws.sum_w.fill(Scalar(0));
+  ws.cost_offset.fill(Scalar(0));
+}
+
+/// Position of POI index j at the current iterate (the object from ws.b_T_obj).
+template <typename Scalar, typename Model>
+Vec3<Scalar> poiAt(const PlannerWorkspace<Scalar, Model>& ws, int j) {
+  switch (kAllPois[static_cast<std::size_t>(j)]) {
+    case Poi::kObject:
+      return ws.b_T_obj.p;
+    case Poi::kGripper:
+      return ws.kin.tcp.p;
+    case Poi::kWrist:
+      return ws.kin.frames[static_cast<std::size_t>(Model::kWristFrame)].p;
+    case Poi::kElbow:
+      return ws.kin.frames[static_cast<std::size_t>(Model::kElbowFrame)].p;
+  }
+  return ws.kin.tcp.p;
+}
+
+/// Forward kinematics, object pose and J_obj at q.
+template <typename Scalar, typename Model>
+void evaluateKinematics(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar, Model>& ws,
+                        const JointVector<Scalar, Model>& q) {
+  forwardKinematics(ws.kin, q);
+  ws.b_T_obj = ws.kin.tcp * robot.ee_T_obj;
+  pointJacobian(ws.kin, Model::kDof, ws.b_T_obj.p, ws.J_obj);
+}
+
+/// Law (5)-(6), or the smooth law, for POI j against every obstacle slot:
+/// writes POI j's rows of R and t (rows sqrt(S_j) L^T J_v, targets
+/// L^T K_obs D_j / sqrt(S_j), with S_j = sum s and D_j = sum s d), its cost
+/// offset, and counts weight switches against the previous step.
+template <typename Scalar, typename Model>
+void evaluatePoi(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar, Model>& ws, int j,
+                 int& switches) {
+  using SlotArray = typename PlannerWorkspace<Scalar, Model>::SlotArray;
+  const auto k = static_cast<std::size_t>(j);
+  const Vec3<Scalar> x = poiAt(ws, j);
+  const SlotArray rx = x.x() - ws.ox;
+  const SlotArray ry = x.y() - ws.oy;
+  const SlotArray rz = x.z() - ws.oz;
+  // d = p_j - closest obstacle point (for a line: remove the along-line part).
+  const SlotArray along = rx * ws.ux + ry * ws.uy + rz * ws.uz;
+  const SlotArray dx = rx - along * ws.ux;
+  const SlotArray dy = ry - along * ws.uy;
+  const SlotArray dz = rz - along * ws.uz;
+  const SlotArray dist2 = dx * dx + dy * dy + dz * dz;
+  SlotArray s;
+  if (params.obstacle_law == ObstacleLaw::kSmooth) {
+    s = smoothstepArray((params.r_obs - dist2.sqrt()) / params.obstacle_band);
+  } else {
+    s = (dist2 < params.r_obs * params.r_obs).template cast<Scalar>();
+  }
+  s *= ws.in_use;
+  const SlotArray active = (s > Scalar(0)).template cast<Scalar>();
+  switches += static_cast<int>((active != ws.was_active[k]).count());
+  ws.was_active[k] = active;
+
+  const Scalar S = s.sum();
+  const Vec3<Scalar> D((s * dx).sum(), (s * dy).sum(), (s * dz).sum());
+  // E_j = sum s d^T Q_obs d: one sum when Q_obs = q I (the paper's scalar
+  // gains; a per-call property of the parameters, not of the input), else the
+  // second moment sum s d d^T.
+  Scalar E;
+  const Mat3<Scalar>& Q = ws.Q_obs;
+  if (ws.q_obs_isotropic) {
+    E = Q(0, 0) * (s * dist2).sum();
+  } else {
+    E = Q(0, 0) * (s * dx * dx).sum() + Q(1, 1) * (s * dy * dy).sum() +
+        Q(2, 2) * (s * dz * dz).sum() +
+        Scalar(2) * (Q(0, 1) * (s * dx * dy).sum() + Q(0, 2) * (s * dx * dz).sum() +
+                     Q(1, 2) * (s * dy * dz).sum());
+  }
+
+  const Scalar root = std::sqrt(S);
+  // 1 / sqrt(S) for S > 0 and 0 for S = 0, without a branch or an overflow.
+  const Scalar inv_root = root / std::max(S, std::numeric_limits<Scalar>::min());
+  const int row = kTransportRows + 3 * j;
+  if (kAllPois[k] == Poi::kObject) {
+    ws.Jv = ws.J_obj.template topRows<3>();
+  } else {
+    pointLinearJacobian(ws.kin, poiLastJoint<Model>(kAllPois[k]), x, ws.Jv);
+  }
+  if (ws.wobs_diagonal) {
+    ws.R.template middleRows<3>(row).noalias() = (root * ws.Lobs_t.diagonal()).asDiagonal() * ws.Jv;
+  } else {
+    ws.R.template middleRows<3>(row).noalias() = (root * ws.Lobs_t) * ws.Jv;
+  }
+  const Vec3<Scalar> LtKD = ws.Lobs_tK * D;
+  const Vec3<Scalar> target = inv_root * LtKD;
+  ws.t.template segment<3>(row) = target;
+  ws.sum_w[k] = S;
+  ws.cost_offset[k] = E - target.squaredNorm();
+}
+
+/// The joint-limit term: inside limit_margin of a limit, weight
+/// W_lim * h(depth / margin) towards the margin's edge with gain K_lim.
+/// Returns true when some weight is non-zero.
+template <typename Scalar, typename Model>
+bool evaluateLimits(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar, Model>& ws,
+                    const JointVector<Scalar, Model>& q) {
+  const Scalar m = params.limit_margin;
+  const auto lo_edge = (ws.q_lo.array() + m).eval();
+  const auto hi_edge = (ws.q_hi.array() - m).eval();
+  const auto w_lo = (params.W_lim * smoothstepArray((lo_edge - q.array()) / m)).eval();
+  const auto w_hi = (params.W_lim * smoothstepArray((q.array() - hi_edge) / m)).eval();
+  ws.lim_w = (w_lo + w_hi).matrix();
+  const auto wv = (params.K_lim * (w_lo * (lo_edge - q.array()) + w_hi * (hi_edge - q.array())));
+  ws.lim_v = (wv / ws.lim_w.array().max(std::numeric_limits<Scalar>::min())).matrix();
+  return ws.lim_w.maxCoeff() > Scalar(0);
+}
+
+/// A (lower triangle) and b from the rows [first_row, kStackRows) of R, t, and
+/// the joint-space and limit terms.
+template <typename Scalar, typename Model, int kFirstRow>
+void assembleSystem(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar, Model>& ws,
+                    const JointVector<Scalar, Model>& q) {
+  constexpr int kRows = kStackRows - kFirstRow;
+  const JointVector<Scalar, Model> to_best = params.q_mpb - q;
+  ws.qdot_mpb.noalias() = params.K_mpb * to_best;
+  ws.A = params.W3;
+  ws.A.diagonal() += ws.lim_w;
+  // R^T R block by block: a POI's rows are zero in the columns of the joints
+  // after its frame (and in the column of its own joint, whose axis passes
+  // through it), so those columns are left out.
+  if constexpr (kFirstRow == 0) {
+    addGramLower<Scalar, kTransportRows, Model::kDof>(ws.R.template topRows<kTransportRows>(),
+                                                      ws.A);
+  }
+  for (int j = (kFirstRow - kTransportRows) / 3 > 0 ? (kFirstRow - kTransportRows) / 3 : 0;
+       j < kPoiCount; ++j) {
+    const int row = kTransportRows + 3 * j;
+    switch (kAllPois[static_cast<std::size_t>(j)]) {
+      case Poi::kElbow:
+        addGramLower<Scalar, 3, Model::kElbowFrame - 1>(
+            ws.R.template block<3, Model::kElbowFrame - 1>(row, 0), ws.A);
+        break;
+      case Poi::kWrist:
+        addGramLower<Scalar, 3, Model::kWristFrame - 1>(
+            ws.R.template block<3, Model::kWristFrame - 1>(row, 0), ws.A);
+        break;
+      default:
+        addGramLower<Scalar, 3, Model::kDof>(ws.R.template middleRows<3>(row), ws.A);
+        break;
+    }
+  }
+  ws.b.noalias() = ws.W3_K_mpb * to_best;
+  ws.b += ws.lim_w.cwiseProduct(ws.lim_v);
+  ws.b.noalias() +=
+      ws.R.template bottomRows<kRows>().transpose() * ws.t.template bottomRows<kRows>();
+}
+
+/// The transport rows L1^T J_obj and targets L1^T xdot (W1 = L1 L1^T).
+template <typename Scalar, typename Model>
+void writeTransportRows(PlannerWorkspace<Scalar, Model>& ws) {
+  if (ws.w1_diagonal) {
+    ws.R.template topRows<kTransportRows>().noalias() = ws.L1t.diagonal().asDiagonal() * ws.J_obj;
+    ws.t.template head<kTransportRows>() = ws.L1t.diagonal().cwiseProduct(ws.xdot);
+  } else {
+    ws.R.template topRows<kTransportRows>().noalias() = ws.L1t * ws.J_obj;
+    ws.t.template head<kTransportRows>().noalias() = ws.L1t * ws.xdot;
+  }
+}
+
+/// Adds the step's obstacle, manipulability and limit costs (times dt) for
+/// ws.qdot, for the POIs from index first_poi on.
+template <typename Scalar, typename Model>
+void addJointCosts(const Params<Scalar, Model>& params, const PlannerWorkspace<Scalar, Model>& ws,
+                   int first_poi, Scalar dt, PlanCosts<Scalar>& cost) {
+  Scalar obs = Scalar(0);
+  for (int j = first_poi; j < kPoiCount; ++j) {
+    const int row = kTransportRows + 3 * j;
+    const Vec3<Scalar> e =
+        ws.R.template middleRows<3>(row) * ws.qdot - ws.t.template segment<3>(row);
+    obs += e.squaredNorm() + ws.cost_offset[static_cast<std::size_t>(j)];
+  }
+  const JointVector<Scalar, Model> e = ws.qdot - ws.qdot_mpb;
+  const JointVector<Scalar, Model> el = ws.qdot - ws.lim_v;
+  cost.obs += Scalar(0.5) * obs * dt;
+  cost.mpb += Scalar(0.5) * e.dot(params.W3 * e) * dt;
+  cost.lim += Scalar(0.5) * ws.lim_w.dot(el.cwiseProduct(el)) * dt;
+}
+
+/// q + qdot dt, clamped to the position limits (the last guard). Returns
+/// true when the clamp changed something.
+template <typename Scalar, typename Model>
+bool integrateClamped(const PlannerWorkspace<Scalar, Model>& ws, Scalar dt,
+                      JointVector<Scalar, Model>& q) {
+  const JointVector<Scalar, Model> free = q + ws.qdot * dt;
+  q = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+  return (q - free).cwiseAbs().maxCoeff() > Scalar(0);
+}
+
+}  // namespace coop::detail

@@ -1,0 +1,121 @@
+#pragma once
+// Input checks of the planner. Every entry point validates its inputs before
+// touching its outputs, so a bad input leaves the output as it was.
+
+#include <cmath>
+#include <type_traits>
+
+#include <Eigen/Cholesky>
+
+#include "coop/kinematics/status.hpp"
+#include "coop/planner/obstacles.hpp"
+#include "coop/planner/params.hpp"
+#include "coop/planner/robot_setup.hpp"
+
+namespace coop {
+
+/// Tolerance for orthonormality of rotation matrices given to the planner.
+template <typename Scalar>
+constexpr Scalar rotationTolerance() {
+  return std::is_same<Scalar, float>::value ? Scalar(1e-4) : Scalar(1e-8);
+}
+
+template <typename Scalar>
+bool isRotation(const Mat3<Scalar>& R) {
+  if (!R.allFinite()) return false;
+  const Scalar err = (R.transpose() * R - Mat3<Scalar>::Identity()).cwiseAbs().maxCoeff();
+  return err <= rotationTolerance<Scalar>() && R.determinant() > Scalar(0);
+}
+
+template <typename Scalar>
+Status validateTransform(const Transform<Scalar>& T) {
+  if (!T.isFinite()) return Status::kNonFinite;
+  return isRotation(T.R) ? Status::kOk : Status::kInvalidArgument;
+}
+
+/// Symmetric (to rounding) and positive definite.
+template <typename Scalar, int N>
+bool isSymmetricPositiveDefinite(const Eigen::Matrix<Scalar, N, N>& W) {
+  if (!W.allFinite()) return false;
+  const Scalar scale = W.cwiseAbs().maxCoeff();
+  if ((W - W.transpose()).cwiseAbs().maxCoeff() > Scalar(1e-6) * scale) return false;
+  Eigen::LLT<Eigen::Matrix<Scalar, N, N>> llt(W);
+  if (llt.info() != Eigen::Success) return false;
+  // Reject weights that are PD only by a rounding error.
+  const Eigen::Matrix<Scalar, N, 1> d = llt.matrixLLT().diagonal();
+  return d.minCoeff() > Scalar(0) && d.maxCoeff() / d.minCoeff() < Scalar(1e6);
+}
+
+template <typename Scalar, typename Model>
+Status validateParams(const Params<Scalar, Model>& p) {
+  const bool finite = p.K_trp.allFinite() && p.W1.allFinite() && p.K_obs.allFinite() &&
+                      p.W_obs.allFinite() && std::isfinite(p.r_obs) && p.K_mpb.allFinite() &&
+                      p.W3.allFinite() && std::isfinite(p.T_itr) && std::isfinite(p.dt_itr) &&
+                      p.q_mpb.allFinite() && std::isfinite(p.obstacle_band) &&
+                      std::isfinite(p.limit_margin) && std::isfinite(p.K_lim) &&
+                      std::isfinite(p.W_lim) && std::isfinite(p.damping_sigma) &&
+                      std::isfinite(p.q_tolerance) && std::isfinite(p.early_exit_qdot);
+  if (!finite) return Status::kNonFinite;
+  if (!isSymmetricPositiveDefinite(p.W1) || !isSymmetricPositiveDefinite(p.W_obs) ||
+      !isSymmetricPositiveDefinite(p.W3)) {
+    return Status::kNotPositiveDefinite;
+  }
+  if (!(p.dt_itr > Scalar(0)) || !(p.T_itr >= p.dt_itr) ||
+      !(p.T_itr / p.dt_itr < Scalar(kMaxPlannerSteps)) || !(p.r_obs > Scalar(0)) ||
+      !(p.obstacle_band > Scalar(0)) || !(p.limit_margin > Scalar(0)) || p.K_lim < Scalar(0) ||
+      p.W_lim < Scalar(0) || !(p.damping_sigma > Scalar(0)) || p.q_tolerance < Scalar(0) ||
+      p.early_exit_qdot < Scalar(0)) {
+    return Status::kInvalidArgument;
+  }
+  if (p.obstacle_law != ObstacleLaw::kPaper && p.obstacle_law != ObstacleLaw::kSmooth) {
+    return Status::kInvalidArgument;
+  }
+  for (int i = 0; i < Model::kDof; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (p.q_mpb(i) < Scalar(Model::kQMin[k]) || p.q_mpb(i) > Scalar(Model::kQMax[k])) {
+      return Status::kOutOfRange;
+    }
+  }
+  return Status::kOk;
+}
+
+/// Finite and inside the position limits widened by `tolerance` [rad].
+template <typename Scalar, typename Model>
+Status validateJoints(const JointVector<Scalar, Model>& q, Scalar tolerance) {
+  if (!q.allFinite()) return Status::kNonFinite;
+  for (int i = 0; i < Model::kDof; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (q(i) < Scalar(Model::kQMin[k]) - tolerance || q(i) > Scalar(Model::kQMax[k]) + tolerance) {
+      return Status::kOutOfRange;
+    }
+  }
+  return Status::kOk;
+}
+
+template <typename Scalar, std::size_t kCapacity>
+Status validateObstacles(const ObstacleSet<Scalar, kCapacity>& set) {
+  if (set.size > kCapacity) return Status::kCapacityExceeded;
+  for (std::size_t i = 0; i < set.size; ++i) {
+    const Obstacle<Scalar>& o = set.items[i];
+    if (!o.p.allFinite() || !o.dir.allFinite()) return Status::kNonFinite;
+    if (!o.isValid()) return Status::kInvalidArgument;
+  }
+  return Status::kOk;
+}
+
+template <typename Scalar>
+Status validateSetup(const RobotSetup<Scalar>& robot) {
+  const Status s = validateTransform(robot.w_T_b);
+  if (s != Status::kOk) return s;
+  return validateTransform(robot.ee_T_obj);
+}
+
+/// The first non-ok status of a list, or kOk.
+inline Status firstError(std::initializer_list<Status> statuses) {
+  for (const Status s : statuses) {
+    if (s != Status::kOk) return s;
+  }
+  return Status::kOk;
+}
+
+}  // namespace coop
