@@ -1,0 +1,62 @@
+# coop_laser: Hokuyo SCIP 2.0 decoder, TCP/serial client, sensor emulator and
+# scan -> obstacle extraction for the hub (Linux; heap allowed).
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# The decoder alone (standard library only): the fuzz target builds it too.
+set(COOP_SCIP_DECODER_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/scip_encoding.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/scip_decoder.cpp
+  CACHE INTERNAL "SCIP decoder sources")
+
+add_library(coop_laser STATIC
+  ${COOP_SCIP_DECODER_SOURCES}
+  src/scan.cpp
+  src/scene.cpp
+  src/transport.cpp
+  src/laser_client.cpp
+  src/scip_simulator.cpp
+  src/obstacle_extractor.cpp)
+add_library(coop::laser ALIAS coop_laser)
+target_include_directories(coop_laser PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(coop_laser
+  PUBLIC coop::firmware Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json coop::settings)
+
+add_executable(coop-scip-sim tools/coop_scip_sim.cpp)
+target_link_libraries(coop-scip-sim PRIVATE coop::laser coop::settings)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(coop-laser-bench bench/laser_bench.cpp)
+  target_link_libraries(coop-laser-bench PRIVATE coop::laser benchmark::benchmark coop::settings)
+endif()
+
+# libFuzzer target for the decoder, built with clang++ beside the main build
+# (whatever the main compiler is), when clang++ is available.
+find_program(COOP_CLANGXX NAMES clang++ clang++-14)
+if(COOP_CLANGXX)
+  set(_fuzz_default ON)
+else()
+  set(_fuzz_default OFF)
+endif()
+option(COOP_LASER_FUZZ "Build the SCIP decoder libFuzzer target (needs clang++)" ${_fuzz_default})
+if(COOP_LASER_FUZZ)
+  if(NOT COOP_CLANGXX)
+    message(FATAL_ERROR "COOP_LASER_FUZZ needs clang++")
+  endif()
+  set(COOP_SCIP_FUZZER ${CMAKE_BINARY_DIR}/bin/coop-scip-fuzz CACHE INTERNAL "")
+  set(_fuzz_src ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scip_decoder_fuzz.cpp)
+  add_custom_command(
+    OUTPUT ${COOP_SCIP_FUZZER}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/bin
+    COMMAND ${COOP_CLANGXX} -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined
+            -fno-sanitize-recover=all -I${CMAKE_CURRENT_SOURCE_DIR}/include
+            ${_fuzz_src} ${COOP_SCIP_DECODER_SOURCES} -o ${COOP_SCIP_FUZZER}
+    DEPENDS ${_fuzz_src} ${COOP_SCIP_DECODER_SOURCES}
+            ${CMAKE_CURRENT_SOURCE_DIR}/include/coop/laser/scip_decoder.hpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/include/coop/laser/scip_encoding.hpp
+    COMMENT "Building the SCIP decoder fuzz target with clang++"
+    VERBATIM)
+  add_custom_target(coop-scip-fuzz ALL DEPENDS ${COOP_SCIP_FUZZER})
+endif()

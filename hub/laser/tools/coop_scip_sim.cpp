@@ -1,0 +1,147 @@
+// coop-scip-sim: a SCIP 2.0 sensor (UTM-30LX) emulator over TCP or a
+// pseudo-terminal, serving a scene of sticks, walls and the robots' bodies.
+// See hub/laser/README.md.
+#include <fcntl.h>
+#include <getopt.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <thread>
+
+#include "coop/laser/error.hpp"
+#include "coop/laser/scip_simulator.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void onSignal(int) { g_stop = true; }
+
+void usage(std::FILE* out) {
+  std::fprintf(out,
+               "usage: coop-scip-sim [--listen HOST:PORT | --pty] [--scene FILE] [options]\n"
+               "  --listen HOST:PORT        TCP endpoint (default 127.0.0.1:10940; port 0 = any)\n"
+               "  --pty                     serve on a new pseudo-terminal (serial) instead; its\n"
+               "                            path is printed\n"
+               "  --scene FILE              JSON scene (default: the paper's set-up)\n"
+               "  --period-ms MS            scan period (default 25)\n"
+               "  --noise M                 range noise standard deviation [m]\n"
+               "  --duration S              stop after S seconds (default: run until killed)\n"
+               "  --bad-checksum-every N    corrupt a data line's checksum in every Nth scan\n"
+               "  --truncate-every N        cut every Nth scan frame short\n"
+               "  --error-status-every N    send every Nth scan as an error status ('50')\n"
+               "  --disconnect-every N      drop the client after every N scans\n"
+               "  --down-ms MS              after such a drop, refuse clients for MS\n"
+               "  --verbose                 log commands to stderr\n");
+}
+
+int toInt(const char* s, const char* what) {
+  char* end = nullptr;
+  const long v = std::strtol(s, &end, 10);
+  if (*s == '\0' || *end != '\0' || v < 0 || v > 1000000000) {
+    throw coop::laser::LaserError(std::string("bad value for ") + what + ": " + s);
+  }
+  return static_cast<int>(v);
+}
+
+double toDouble(const char* s, const char* what) {
+  char* end = nullptr;
+  const double v = std::strtod(s, &end);
+  if (*s == '\0' || *end != '\0' || !(v >= 0.0)) {
+    throw coop::laser::LaserError(std::string("bad value for ") + what + ": " + s);
+  }
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace coop::laser;
+  std::string listen = "127.0.0.1:10940";
+  std::string scene_file;
+  bool pty = false;
+  double duration = 0.0;
+  double noise = -1.0;
+  SimOptions options;
+  static const option longopts[] = {
+      {"listen", required_argument, nullptr, 'l'},
+      {"pty", no_argument, nullptr, 'p'},
+      {"scene", required_argument, nullptr, 's'},
+      {"period-ms", required_argument, nullptr, 'P'},
+      {"noise", required_argument, nullptr, 'n'},
+      {"duration", required_argument, nullptr, 'd'},
+      {"bad-checksum-every", required_argument, nullptr, 'c'},
+      {"truncate-every", required_argument, nullptr, 't'},
+      {"error-status-every", required_argument, nullptr, 'e'},
+      {"disconnect-every", required_argument, nullptr, 'x'},
+      {"down-ms", required_argument, nullptr, 'D'},
+      {"verbose", no_argument, nullptr, 'v'},
+      {"help", no_argument, nullptr, 'h'},
+      {nullptr, 0, nullptr, 0}};
+  try {
+    int opt;
+    while ((opt = getopt_long(argc, argv, "", longopts, nullptr)) != -1) {
+      switch (opt) {
+        case 'l': listen = optarg; break;
+        case 'p': pty = true; break;
+        case 's': scene_file = optarg; break;
+        case 'P': options.scan_period_s = toInt(optarg, "--period-ms") / 1000.0; break;
+        case 'n': noise = toDouble(optarg, "--noise"); break;
+        case 'd': duration = toDouble(optarg, "--duration"); break;
+        case 'c': options.faults.bad_checksum_every = toInt(optarg, "--bad-checksum-every"); break;
+        case 't': options.faults.truncate_every = toInt(optarg, "--truncate-every"); break;
+        case 'e': options.faults.error_status_every = toInt(optarg, "--error-status-every"); break;
+        case 'x': options.faults.disconnect_every = toInt(optarg, "--disconnect-every"); break;
+        case 'D': options.faults.down_s = toInt(optarg, "--down-ms") / 1000.0; break;
+        case 'v': options.verbose = true; break;
+        case 'h': usage(stdout); return 0;
+        default: usage(stderr); return 2;
+      }
+    }
+    if (optind != argc || options.scan_period_s <= 0.0) {
+      usage(stderr);
+      return 2;
+    }
+    Scene scene = scene_file.empty() ? Scene::paperDefault() : Scene::fromFile(scene_file);
+    if (noise >= 0.0) scene.noise_m = noise;
+
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    ScipSimulator sim(scene, options);
+    if (pty) {
+      const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
+      if (master < 0 || ::grantpt(master) != 0 || ::unlockpt(master) != 0) {
+        throw LaserError("cannot create a pseudo-terminal");
+      }
+      std::printf("coop-scip-sim: serving SCIP 2.0 on %s\n", ::ptsname(master));
+      sim.serveFd(master);
+    } else {
+      const std::size_t colon = listen.rfind(':');
+      if (colon == std::string::npos) throw LaserError("--listen needs HOST:PORT");
+      const int port = toInt(listen.c_str() + colon + 1, "--listen port");
+      if (port > 65535) throw LaserError("--listen: port out of range");
+      sim.listenTcp(listen.substr(0, colon), static_cast<std::uint16_t>(port));
+      std::printf("coop-scip-sim: serving SCIP 2.0 on %s:%u\n", listen.substr(0, colon).c_str(),
+                  static_cast<unsigned>(sim.port()));
+    }
+    std::fflush(stdout);
+    const auto t0 = std::chrono::steady_clock::now();
+    while (!g_stop) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      const std::chrono::duration<double> up = std::chrono::steady_clock::now() - t0;
+      if (duration > 0.0 && up.count() >= duration) break;
+    }
+    sim.stop();
+    std::printf("coop-scip-sim: %llu scans sent to %llu connection(s)\n",
+                static_cast<unsigned long long>(sim.scansSent()),
+                static_cast<unsigned long long>(sim.connections()));
+    return 0;
+  } catch (const LaserError& e) {
+    std::fprintf(stderr, "coop-scip-sim: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,19 @@
+if(NOT TARGET coop_laser)
+  return()
+endif()
+coop_add_test(test_scip_decoder test_scip_decoder.cpp LIBS coop::laser)
+coop_add_test(test_obstacle_extractor test_obstacle_extractor.cpp LIBS coop::laser)
+coop_add_test(test_laser_loopback test_laser_loopback.cpp LIBS coop::laser)
+
+# The decoder's fuzz target: every committed corpus input once, then ~20 s of fuzzing.
+if(TARGET coop-scip-fuzz)
+  set(_corpus ${PROJECT_SOURCE_DIR}/hub/laser/fuzz/corpus)
+  file(GLOB _inputs ${_corpus}/*)
+  set(_work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
+  file(MAKE_DIRECTORY ${_work})
+  add_test(NAME laser_fuzz_corpus COMMAND ${COOP_SCIP_FUZZER} ${_inputs})
+  add_test(NAME laser_fuzz_20s
+           COMMAND ${COOP_SCIP_FUZZER} -max_total_time=20 -max_len=16384 -timeout=10
+                   -print_final_stats=1 ${_work} ${_corpus})
+  set_tests_properties(laser_fuzz_corpus laser_fuzz_20s PROPERTIES LABELS fuzz TIMEOUT 120)
+endif()
