@@ -25,6 +25,8 @@ target_link_libraries(coop_laser
 
 add_executable(coop-scip-sim tools/coop_scip_sim.cpp)
 target_link_libraries(coop-scip-sim PRIVATE coop::laser coop::settings)
+add_executable(coop-laser-watch tools/coop_laser_watch.cpp)
+target_link_libraries(coop-laser-watch PRIVATE coop::laser coop::settings)
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

@@ -8,7 +8,7 @@ coop_add_test(test_laser_loopback test_laser_loopback.cpp LIBS coop::laser)
 # The decoder's fuzz target: every committed corpus input once, then ~20 s of fuzzing.
 if(TARGET coop-scip-fuzz)
   set(_corpus ${PROJECT_SOURCE_DIR}/hub/laser/fuzz/corpus)
-  file(GLOB _inputs ${_corpus}/*)
+  file(GLOB _inputs CONFIGURE_DEPENDS ${_corpus}/*)
   set(_work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
   file(MAKE_DIRECTORY ${_work})
   add_test(NAME laser_fuzz_corpus COMMAND ${COOP_SCIP_FUZZER} ${_inputs})
@@ -17,3 +17,9 @@ if(TARGET coop-scip-fuzz)
                    -print_final_stats=1 ${_work} ${_corpus})
   set_tests_properties(laser_fuzz_corpus laser_fuzz_20s PROPERTIES LABELS fuzz TIMEOUT 120)
 endif()
+
+# The emulator and the watch tool as a user runs them.
+add_test(NAME laser_sim_watch_smoke
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim_watch_smoke.sh ${CMAKE_BINARY_DIR}/bin
+                 ${CMAKE_CURRENT_SOURCE_DIR}/stick_scene.json)
+set_tests_properties(laser_sim_watch_smoke PROPERTIES TIMEOUT 60)

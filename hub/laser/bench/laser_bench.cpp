@@ -19,6 +19,9 @@ Scan renderScan(ScipSimulator& sim, const SensorParams& p, double t) {
   return Scan::fromRaw(raw, p, t);
 }
 
+/// state.range(0) = 1: a learned background (most beams end there); 0: no
+/// background, so every return goes through the region and self-filter tests
+/// (the worst case: robots moving through the whole scan).
 void BM_ExtractPerScan(benchmark::State& state) {
   Scene scene = Scene::paperDefault();
   scene.sticks[0].appear_s = 0.0;
@@ -32,10 +35,11 @@ void BM_ExtractPerScan(benchmark::State& state) {
   ScipSimulator sim(scene, SimOptions{});
   ExtractorConfig config;
   config.mount = scene.mount;
+  if (state.range(0) == 0) config.background_scans = 0;
   ObstacleExtractor extractor(config);
   extractor.setRobotBodies(Scene::paperRobots());
   double t = 0.0;
-  for (int i = 0; i < config.background_scans; ++i, t += 0.025) {
+  for (int i = 0; i < config.background_scans; ++i, t += 0.025) {  // learning
     (void)extractor.update(renderScan(background_sim, p, t), t);
   }
   // A few distinct noisy scans, cycled.
@@ -50,7 +54,7 @@ void BM_ExtractPerScan(benchmark::State& state) {
   state.counters["beams"] = static_cast<double>(scans[0].size());
   state.counters["tracks"] = static_cast<double>(extractor.update(scans[0], t + 0.025).size());
 }
-BENCHMARK(BM_ExtractPerScan)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ExtractPerScan)->ArgName("background")->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 
