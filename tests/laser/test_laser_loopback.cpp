@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <mutex>
 #include <thread>
 
 #include "coop/laser/error.hpp"
@@ -92,7 +93,8 @@ TEST(LaserLoopback, HandshakeReadsTheSensorAndStreamsScans) {
   // One scan per 25 ms of sensor time (median of the intervals).
   std::vector<std::uint32_t> gaps;
   for (std::size_t i = 1; i < stamps.size(); ++i) gaps.push_back(stamps[i] - stamps[i - 1]);
-  std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(gaps.size() / 2), gaps.end());
+  std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(gaps.size() / 2),
+                   gaps.end());
   EXPECT_NEAR(gaps[gaps.size() / 2], 25.0, 3.0);
   EXPECT_FALSE(lb.client->isStale());
   EXPECT_EQ(lb.client->stats().decoder.checksum_errors, 0u);
@@ -134,37 +136,55 @@ TEST(LaserLoopback, SticksAreFoundWithin1cmAndTheRobotsGiveNoObstacle) {
 }
 
 TEST(LaserLoopback, AMovingStickIsTracked) {
-  Loopback lb(emptyPaperScene());
+  // Every scan is kept (the callback runs on the client's thread) and
+  // processed afterwards, so a slow machine cannot make the test skip scans.
+  std::mutex mutex;
+  std::vector<Scan> scans;
+  ScipSimulator sim(emptyPaperScene(), SimOptions{});
+  sim.listenTcp("127.0.0.1", 0);
+  LaserClient client(makeTcpTransport("127.0.0.1", sim.port()), fastConfig());
+  client.setScanCallback([&](const Scan& s) {
+    std::lock_guard<std::mutex> lock(mutex);
+    scans.push_back(s);
+  });
+  client.start();
   ExtractorConfig config;
   config.mount = Scene::paperDefault().mount;
-  ObstacleExtractor ex(config);
-  ex.setRobotBodies(Scene::paperRobots());
-  std::uint64_t seq = 0;
-  while (!ex.backgroundReady()) {
-    const Scan s = lb.next(seq);
-    (void)ex.update(s, s.host_time_s);
-  }
+  auto collected = [&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    return scans.size();
+  };
+  ASSERT_TRUE(
+      eventually([&] { return collected() >= std::size_t(config.background_scans) + 2; }, 10.0));
   Scene scene = emptyPaperScene();
   Stick stick;
   stick.from = Vec3d(0.15, 0, 0.85);
   stick.to = Vec3d(0.80, 0, 0.85);
   stick.period_s = 4.0;
   scene.sticks = {stick};
-  lb.sim.setScene(scene);
+  sim.setScene(scene);
+  const std::size_t before = collected();
+  ASSERT_TRUE(eventually([&] { return collected() >= before + 80; }, 20.0));
+  client.stop();
+  sim.stop();
+
+  ObstacleExtractor ex(config);
+  ex.setRobotBodies(Scene::paperRobots());
   int id = -1, checked = 0, same_id = 0;
   double max_err = 0.0;
-  const double end = LaserClient::steadySecondsNow() + 2.0;
-  while (LaserClient::steadySecondsNow() < end) {
-    const Scan s = lb.next(seq);
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    const Scan& s = scans[i];
     // Timing on the sensor's own clock: the scene was rendered at that time.
-    const auto tracks = ex.update(s, s.sensor_time_ms * 1e-3);
-    if (tracks.size() != 1) continue;
+    const double t = s.sensor_time_ms * 1e-3;
+    const auto tracks = ex.update(s, t);
+    if (i < before + 10) continue;  // learning, then the stick appears and is confirmed
+    ASSERT_EQ(tracks.size(), 1u) << "scan " << i;
     if (id < 0) id = tracks[0].id;
     same_id += tracks[0].id == id;
-    max_err = std::max(max_err, (tracks[0].position - stick.positionAt(s.sensor_time_ms * 1e-3)).norm());
+    max_err = std::max(max_err, (tracks[0].position - stick.positionAt(t)).norm());
     ++checked;
   }
-  EXPECT_GT(checked, 40);
+  EXPECT_GE(checked, 70);
   EXPECT_EQ(same_id, checked);
   EXPECT_LT(max_err, 0.02);
 }

@@ -58,8 +58,8 @@ std::vector<TrackedObstacle> run(ObstacleExtractor& ex, const Scene& background,
 
 TEST(ObstacleExtractor, FindsStaticSticksWithin1cm) {
   const std::vector<Vec3d> truth = {Vec3d(0.478, 0, 0.85), Vec3d(0.15, 0, 0.95),
-                                    Vec3d(0.80, 0, 0.80), Vec3d(1.3, 0, 0.9),
-                                    Vec3d(-0.4, 0, 0.9), Vec3d(0.478, 0, 0.6)};
+                                    Vec3d(0.80, 0, 0.80),  Vec3d(1.3, 0, 0.9),
+                                    Vec3d(-0.4, 0, 0.9),   Vec3d(0.478, 0, 0.6)};
   for (const Vec3d& at : truth) {
     Scene scene = emptyPaperScene();
     scene.sticks = {stickAt(at.x(), at.z())};

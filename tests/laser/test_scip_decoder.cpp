@@ -216,11 +216,19 @@ TEST(ScipDecoder, ATruncatedFrameResynchronisesAtTheNextFrame) {
 
 TEST(ScipDecoder, GarbageBeforeAFrameIsSkipped) {
   ScipDecoder d;
-  const auto frames =
-      decodeAll(d, std::string("\x01\xff garbage\r\nmore junk") + kHandMadeScan + "\n\n" + kUtm30lxPp);
+  const auto frames = decodeAll(
+      d, std::string("\x01\xff garbage\r\nmore junk") + kHandMadeScan + "\n\n" + kUtm30lxPp);
   ASSERT_EQ(frames.size(), 2u);
   EXPECT_EQ(frames[0].scan.values.size(), 3u);
   EXPECT_EQ(frames[1].reply.command, "PP");
+}
+
+TEST(ScipDecoder, GarbageLinesBeforeAReplyAreSkipped) {
+  ScipDecoder d;
+  const auto frames = decodeAll(d, "noise\nmore noise\n" + kUtm30lxPp);
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].reply.command, "PP");
+  EXPECT_GE(d.stats().resyncs, 1u);
 }
 
 TEST(ScipDecoder, AnOverlongLineIsGarbage) {

@@ -54,7 +54,13 @@ void BM_ExtractPerScan(benchmark::State& state) {
   state.counters["beams"] = static_cast<double>(scans[0].size());
   state.counters["tracks"] = static_cast<double>(extractor.update(scans[0], t + 0.025).size());
 }
-BENCHMARK(BM_ExtractPerScan)->ArgName("background")->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ExtractPerScan)
+    ->ArgName("background")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace
 

@@ -90,7 +90,8 @@ LaserClientStats LaserClient::stats() const {
 
 bool LaserClient::sleepFor(double seconds) {
   std::unique_lock<std::mutex> lock(mutex_);
-  return !stop_cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return stop_.load(); });
+  return !stop_cv_.wait_for(lock, std::chrono::duration<double>(seconds),
+                            [&] { return stop_.load(); });
 }
 
 void LaserClient::run() {
@@ -169,7 +170,8 @@ bool LaserClient::handshake() {
   if (!awaitReply("PP", reply) || !parseParams(reply, params)) return false;
   transport_->write("BM\n");
   if (!awaitReply("BM", reply) || (reply.status != "00" && reply.status != "02")) return false;
-  const int start = config_.start_step >= 0 ? std::max(config_.start_step, params.amin) : params.amin;
+  const int start =
+      config_.start_step >= 0 ? std::max(config_.start_step, params.amin) : params.amin;
   const int end = config_.end_step >= 0 ? std::min(config_.end_step, params.amax) : params.amax;
   const int cluster = std::max(1, std::min(99, config_.cluster));
   char cl[4];
@@ -220,7 +222,8 @@ void LaserClient::stream() {
         last_scan = now;
       }
     }
-    if (now - last_bytes > config_.silence_timeout_s || now - last_scan > config_.no_scan_restart_s) {
+    if (now - last_bytes > config_.silence_timeout_s ||
+        now - last_scan > config_.no_scan_restart_s) {
       std::lock_guard<std::mutex> lock(mutex_);
       ++stats_.disconnects;
       return;  // reconnect: the stream stopped

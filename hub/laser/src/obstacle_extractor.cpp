@@ -24,11 +24,12 @@ void ObstacleExtractor::setRobotBodies(const std::vector<RobotBody>& bodies) {
   const double r2 = config_.body_radius_m * config_.body_radius_m;
   for (const RobotBody& b : bodies) {
     for (std::size_t i = 0; i + 1 < b.pois.size(); ++i) {
+      if (!b.pois[i].allFinite() || !b.pois[i + 1].allFinite()) continue;
       const Vec3d ab = b.pois[i + 1] - b.pois[i];
       const double len2 = ab.squaredNorm();
       body_.push_back(Segment{b.pois[i], ab, len2 > 1e-12 ? 1.0 / len2 : 0.0, r2});
     }
-    if (!b.pois.empty()) {
+    if (!b.pois.empty() && b.pois.back().allFinite()) {
       body_.push_back(Segment{b.pois.back(), Vec3d::Zero(), 0.0,
                               config_.object_radius_m * config_.object_radius_m});
     }
@@ -133,8 +134,8 @@ void ObstacleExtractor::segment(const Scan& scan) {
     if (!keep_[i]) continue;
     if (count > 0) {
       const std::size_t gap = i - last - 1;
-      const double allowed = config_.cluster_jump_m +
-                             static_cast<double>(scan.ranges_m[i]) * step * static_cast<double>(gap);
+      const double allowed = config_.cluster_jump_m + static_cast<double>(scan.ranges_m[i]) * step *
+                                                          static_cast<double>(gap);
       if (gap > static_cast<std::size_t>(config_.cluster_max_gap) ||
           (points_[i] - points_[last]).norm() > allowed) {
         close();

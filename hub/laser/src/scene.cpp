@@ -77,9 +77,9 @@ std::vector<RobotBody> Scene::paperRobots() {
 Scene Scene::paperDefault() {
   Scene s;
   s.robots = paperRobots();
-  s.walls = {Wall{Vec3d(-1.0, 0.0, 0.0), Vec3d(2.0, 0.0, 0.0)},    // table top
-             Wall{Vec3d(-0.8, 0.0, 0.0), Vec3d(-0.8, 0.0, 2.0)},   // wall behind robot 1
-             Wall{Vec3d(1.8, 0.0, 0.0), Vec3d(1.8, 0.0, 2.0)}};    // wall behind robot 2
+  s.walls = {Wall{Vec3d(-1.0, 0.0, 0.0), Vec3d(2.0, 0.0, 0.0)},   // table top
+             Wall{Vec3d(-0.8, 0.0, 0.0), Vec3d(-0.8, 0.0, 2.0)},  // wall behind robot 1
+             Wall{Vec3d(1.8, 0.0, 0.0), Vec3d(1.8, 0.0, 2.0)}};   // wall behind robot 2
   Stick stick;
   stick.from = Vec3d(0.15, 0.0, 0.85);
   stick.to = Vec3d(0.80, 0.0, 0.85);
@@ -96,8 +96,8 @@ Scene Scene::fromJson(const std::string& text) {
     if (!j.is_object()) throw LaserError("scene: top level must be an object");
     if (j.contains("mount")) {
       const auto& m = j.at("mount");
-      s.mount = ScanMount::fromAxes(vec3(m.at("origin")), vec3(m.at("forward")),
-                                    vec3(m.at("normal")));
+      s.mount =
+          ScanMount::fromAxes(vec3(m.at("origin")), vec3(m.at("forward")), vec3(m.at("normal")));
     }
     s.robot_radius = j.value("robot_radius", s.robot_radius);
     s.noise_m = j.value("noise_m", s.noise_m);
@@ -143,29 +143,41 @@ Scene Scene::fromFile(const std::string& path) {
   return fromJson(ss.str());
 }
 
-double Scene::rayCast(double theta, double t) const {
+PlaneGeometry Scene::planeGeometry(double t) const {
   const Transform<double> s_T_w = mount.w_T_s.inverse();
-  const P2 d{std::cos(theta), std::sin(theta)};
-  double best = kInf;
+  PlaneGeometry g;
   for (const Stick& st : sticks) {
     if (!st.presentAt(t)) continue;
-    best = std::min(best, rayCircle(d, toPlane(s_T_w, st.positionAt(t)), st.radius));
+    const P2 c = toPlane(s_T_w, st.positionAt(t));
+    g.circles.push_back({c.x, c.y, st.radius});
   }
   for (const Wall& w : walls) {
-    best = std::min(best, raySegment(d, toPlane(s_T_w, w.a), toPlane(s_T_w, w.b)));
+    const P2 a = toPlane(s_T_w, w.a), b = toPlane(s_T_w, w.b);
+    g.segments.push_back({a.x, a.y, b.x, b.y});
   }
+  // A capsule's outline: its two end circles and its two sides.
   for (const RobotBody& body : robots) {
     for (std::size_t i = 0; i + 1 < body.pois.size(); ++i) {
       const P2 a = toPlane(s_T_w, body.pois[i]);
       const P2 b = toPlane(s_T_w, body.pois[i + 1]);
-      best = std::min(best, rayCircle(d, a, robot_radius));
-      best = std::min(best, rayCircle(d, b, robot_radius));
+      g.circles.push_back({a.x, a.y, robot_radius});
+      g.circles.push_back({b.x, b.y, robot_radius});
       const double len = std::hypot(b.x - a.x, b.y - a.y);
       if (len < 1e-9) continue;
       const P2 n{-(b.y - a.y) / len * robot_radius, (b.x - a.x) / len * robot_radius};
-      best = std::min(best, raySegment(d, P2{a.x + n.x, a.y + n.y}, P2{b.x + n.x, b.y + n.y}));
-      best = std::min(best, raySegment(d, P2{a.x - n.x, a.y - n.y}, P2{b.x - n.x, b.y - n.y}));
+      g.segments.push_back({a.x + n.x, a.y + n.y, b.x + n.x, b.y + n.y});
+      g.segments.push_back({a.x - n.x, a.y - n.y, b.x - n.x, b.y - n.y});
     }
+  }
+  return g;
+}
+
+double PlaneGeometry::cast(double theta) const {
+  const P2 d{std::cos(theta), std::sin(theta)};
+  double best = kInf;
+  for (const Circle& c : circles) best = std::min(best, rayCircle(d, P2{c.x, c.y}, c.r));
+  for (const Segment& s : segments) {
+    best = std::min(best, raySegment(d, P2{s.ax, s.ay}, P2{s.bx, s.by}));
   }
   return best;
 }

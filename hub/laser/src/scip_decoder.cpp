@@ -193,7 +193,14 @@ void ScipDecoder::onLine(std::string_view line, std::vector<ScipFrame>& out) {
 
     case State::kStatus: {
       if (line.size() != 3) {
-        abortFrame(line, false);
+        if (isScanFrame()) {
+          abortFrame(line, false);
+          return;
+        }
+        // The "echo" before was garbage; this line may be the real echo.
+        ++stats_.resyncs;
+        state_ = State::kEcho;
+        onLine(line, out);
         return;
       }
       if (!scip::lineChecksumOk(line)) {

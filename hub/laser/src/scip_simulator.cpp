@@ -112,7 +112,8 @@ void ScipSimulator::listenTcp(const std::string& host, std::uint16_t port) {
     const std::string err = std::strerror(errno);
     ::close(listen_fd_);
     listen_fd_ = -1;
-    throw LaserError("emulator: cannot listen on " + host + ":" + std::to_string(port) + ": " + err);
+    throw LaserError("emulator: cannot listen on " + host + ":" + std::to_string(port) + ": " +
+                     err);
   }
   socklen_t len = sizeof addr;
   ::getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&addr), &len);
@@ -214,13 +215,14 @@ std::vector<std::uint32_t> ScipSimulator::render(int start, int end, int cluster
   const int groups = (end - start + cluster) / cluster;
   std::vector<std::uint32_t> values(static_cast<std::size_t>(groups), 1u);
   std::normal_distribution<double> noise(0.0, scene_.noise_m > 0.0 ? scene_.noise_m : 1.0);
+  const PlaneGeometry geometry = scene_.planeGeometry(t);
   for (int g = 0; g < groups; ++g) {
     std::uint32_t best = 0;
     for (int k = 0; k < cluster; ++k) {
       const int step = start + g * cluster + k;
       if (step > end) break;
       const double theta = (step - p.afrt) * (2.0 * Scan::kPiD / p.ares);
-      double r = scene_.rayCast(theta, t);
+      double r = geometry.cast(theta);
       if (!std::isfinite(r)) continue;
       if (scene_.noise_m > 0.0) r += noise(rng_);
       const double mm = std::round(r * 1000.0);
@@ -266,14 +268,16 @@ bool ScipSimulator::sendScan(int fd) {
   if (every(f.bad_checksum_every)) {
     // The checksum of the third data line (or the last one) is off by one.
     const std::size_t line = std::min<std::size_t>(2, payload.size() / scip::kDataLineChars);
-    const std::size_t at = data_begin + line * (scip::kDataLineChars + 2) +
-                           std::min(scip::kDataLineChars, payload.size() - line * scip::kDataLineChars);
+    const std::size_t at =
+        data_begin + line * (scip::kDataLineChars + 2) +
+        std::min(scip::kDataLineChars, payload.size() - line * scip::kDataLineChars);
     frame[at] = frame[at] == 'o' ? '0' : static_cast<char>(frame[at] + 1);
   }
   if (every(f.truncate_every)) {
     // Cut in the middle of a data line: the frame loses its tail and its
     // empty line, and the next frame follows directly.
-    frame.resize(data_begin + (payload.size() / 2 / scip::kDataLineChars) * (scip::kDataLineChars + 2) + 20);
+    frame.resize(data_begin +
+                 (payload.size() / 2 / scip::kDataLineChars) * (scip::kDataLineChars + 2) + 20);
   }
   return writeAll(fd, frame);
 }
@@ -282,30 +286,30 @@ bool ScipSimulator::handleCommand(int fd, const std::string& cmd) {
   const SensorParams& p = options_.params;
   const std::string op = cmd.substr(0, 2);
   if (op == "VV") {
-    return writeAll(fd, replyFrame(cmd, "00",
-                                   {"VEND:Hokuyo Automatic Co.,Ltd.",
-                                    "PROD:SOKUIKI Sensor TOP-URG UTM-30LX (coop-scip-sim)",
-                                    "FIRM:1.1.6(coop emulator)", "PROT:SCIP 2.0",
-                                    "SERI:00000000"}));
+    return writeAll(fd,
+                    replyFrame(cmd, "00",
+                               {"VEND:Hokuyo Automatic Co.,Ltd.",
+                                "PROD:SOKUIKI Sensor TOP-URG UTM-30LX (coop-scip-sim)",
+                                "FIRM:1.1.6(coop emulator)", "PROT:SCIP 2.0", "SERI:00000000"}));
   }
   if (op == "PP") {
-    return writeAll(fd, replyFrame(cmd, "00",
-                                   {"MODL:" + p.model, "DMIN:" + std::to_string(p.dmin),
-                                    "DMAX:" + std::to_string(p.dmax),
-                                    "ARES:" + std::to_string(p.ares),
-                                    "AMIN:" + std::to_string(p.amin),
-                                    "AMAX:" + std::to_string(p.amax),
-                                    "AFRT:" + std::to_string(p.afrt),
-                                    "SCAN:" + std::to_string(p.scan_rpm)}));
+    return writeAll(
+        fd, replyFrame(cmd, "00",
+                       {"MODL:" + p.model, "DMIN:" + std::to_string(p.dmin),
+                        "DMAX:" + std::to_string(p.dmax), "ARES:" + std::to_string(p.ares),
+                        "AMIN:" + std::to_string(p.amin), "AMAX:" + std::to_string(p.amax),
+                        "AFRT:" + std::to_string(p.afrt), "SCAN:" + std::to_string(p.scan_rpm)}));
   }
   if (op == "II") {
-    return writeAll(fd, replyFrame(cmd, "00",
-                                   {"MODL:" + p.model,
-                                    std::string("LASR:") + (laser_on_ ? "ON" : "OFF"),
-                                    "SCSP:Initial(" + std::to_string(p.scan_rpm) + "[rpm])",
-                                    "MESM:Measuring by Normal Mode", "SBPS:Ethernet 100[Mbps]",
-                                    "TIME:" + scip::encode(static_cast<std::uint32_t>(sceneTime() * 1000.0) & 0xFFFFFFu, 4),
-                                    "STAT:Stable 000 no error."}));
+    return writeAll(
+        fd,
+        replyFrame(cmd, "00",
+                   {"MODL:" + p.model, std::string("LASR:") + (laser_on_ ? "ON" : "OFF"),
+                    "SCSP:Initial(" + std::to_string(p.scan_rpm) + "[rpm])",
+                    "MESM:Measuring by Normal Mode", "SBPS:Ethernet 100[Mbps]",
+                    "TIME:" + scip::encode(
+                                  static_cast<std::uint32_t>(sceneTime() * 1000.0) & 0xFFFFFFu, 4),
+                    "STAT:Stable 000 no error."}));
   }
   if (op == "BM") {
     const bool was_on = laser_on_;
@@ -339,8 +343,10 @@ bool ScipSimulator::handleCommand(int fd, const std::string& cmd) {
       start = std::stoi(s_start);
       end = std::stoi(s_end);
       cluster = std::max(1, std::stoi(s_cluster));
-      if (end > p.amax || start < p.amin) status = "04";
-      else if (end < start) status = "05";
+      if (end > p.amax || start < p.amin)
+        status = "04";
+      else if (end < start)
+        status = "05";
     }
     if (!status && multi && !allDigits(body.substr(10, 1))) status = "06";
     if (!status && multi && !allDigits(body.substr(11, 2))) status = "07";

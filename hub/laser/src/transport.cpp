@@ -109,8 +109,7 @@ class TcpTransport final : public FdTransport {
       if (::poll(&pfd, 1, timeout_ms_) <= 0 ||
           ::getsockopt(fd, SOL_SOCKET, SO_ERROR, &soerr, &len) != 0 || soerr != 0) {
         ::close(fd);
-        throw LaserError(describe() + ": connect: " +
-                         (soerr ? std::strerror(soerr) : "timed out"));
+        throw LaserError(describe() + ": connect: " + (soerr ? std::strerror(soerr) : "timed out"));
       }
     }
     const int one = 1;
@@ -131,15 +130,24 @@ class TcpTransport final : public FdTransport {
 
 speed_t baudConstant(int baud) {
   switch (baud) {
-    case 9600: return B9600;
-    case 19200: return B19200;
-    case 38400: return B38400;
-    case 57600: return B57600;
-    case 115200: return B115200;
-    case 230400: return B230400;
-    case 500000: return B500000;
-    case 750000: return B500000;  // not in termios; CDC devices ignore the rate
-    default: throw LaserError("serial: unsupported baud rate " + std::to_string(baud));
+    case 9600:
+      return B9600;
+    case 19200:
+      return B19200;
+    case 38400:
+      return B38400;
+    case 57600:
+      return B57600;
+    case 115200:
+      return B115200;
+    case 230400:
+      return B230400;
+    case 500000:
+      return B500000;
+    case 750000:
+      return B500000;  // not in termios; CDC devices ignore the rate
+    default:
+      throw LaserError("serial: unsupported baud rate " + std::to_string(baud));
   }
 }
 

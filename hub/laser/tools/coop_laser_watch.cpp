@@ -54,8 +54,8 @@ Vec3d vec(const char* s, const char* what) {
 
 int main(int argc, char** argv) {
   using namespace coop::laser;
-  std::string endpoint = std::string("tcp:") + kDefaultSensorHost + ":" +
-                         std::to_string(kDefaultSensorPort);
+  std::string endpoint =
+      std::string("tcp:") + kDefaultSensorHost + ":" + std::to_string(kDefaultSensorPort);
   Vec3d origin(0.478, 0.0, 1.2), forward(0.0, 0.0, -1.0), normal(0.0, 1.0, 0.0);
   ExtractorConfig config;
   bool paper_robots = false;
@@ -74,21 +74,39 @@ int main(int argc, char** argv) {
     int opt;
     while ((opt = getopt_long(argc, argv, "", longopts, nullptr)) != -1) {
       switch (opt) {
-        case 's': endpoint = optarg; break;
-        case 'o': origin = vec(optarg, "--mount-origin"); break;
-        case 'f': forward = vec(optarg, "--mount-forward"); break;
-        case 'n': normal = vec(optarg, "--mount-normal"); break;
+        case 's':
+          endpoint = optarg;
+          break;
+        case 'o':
+          origin = vec(optarg, "--mount-origin");
+          break;
+        case 'f':
+          forward = vec(optarg, "--mount-forward");
+          break;
+        case 'n':
+          normal = vec(optarg, "--mount-normal");
+          break;
         case 'r': {
           const auto v = numbers(optarg, 6, "--roi");
           config.roi_min = Vec3d(v[0], v[1], v[2]);
           config.roi_max = Vec3d(v[3], v[4], v[5]);
           break;
         }
-        case 'b': config.background_scans = static_cast<int>(numbers(optarg, 1, "--background")[0]); break;
-        case 'p': paper_robots = true; break;
-        case 'd': duration = numbers(optarg, 1, "--duration")[0]; break;
-        case 'h': usage(stdout); return 0;
-        default: usage(stderr); return 2;
+        case 'b':
+          config.background_scans = static_cast<int>(numbers(optarg, 1, "--background")[0]);
+          break;
+        case 'p':
+          paper_robots = true;
+          break;
+        case 'd':
+          duration = numbers(optarg, 1, "--duration")[0];
+          break;
+        case 'h':
+          usage(stdout);
+          return 0;
+        default:
+          usage(stderr);
+          return 2;
       }
     }
     if (optind != argc) {
@@ -122,13 +140,14 @@ int main(int argc, char** argv) {
       if (now >= next_print) {
         next_print += 1.0;
         const auto st = client.stats();
-        std::printf("t=%5.1f s  scans %llu  %s  checksum errors %llu  dropped %llu  %s  obstacles %zu\n",
-                    now - t0, static_cast<unsigned long long>(st.scans),
-                    client.isStale(now) ? "STALE" : "live",
-                    static_cast<unsigned long long>(st.decoder.checksum_errors),
-                    static_cast<unsigned long long>(st.decoder.dropped_scans),
-                    extractor.backgroundReady() ? "background ready" : "learning background",
-                    tracks.size());
+        std::printf(
+            "t=%5.1f s  scans %llu  %s  checksum errors %llu  dropped %llu  %s  obstacles %zu\n",
+            now - t0, static_cast<unsigned long long>(st.scans),
+            client.isStale(now) ? "STALE" : "live",
+            static_cast<unsigned long long>(st.decoder.checksum_errors),
+            static_cast<unsigned long long>(st.decoder.dropped_scans),
+            extractor.backgroundReady() ? "background ready" : "learning background",
+            tracks.size());
         for (const auto& tr : tracks) {
           std::printf("  obstacle %d at (%.3f, %.3f, %.3f) m  v (%.2f, %.2f, %.2f) m/s  r %.3f m\n",
                       tr.id, tr.position.x(), tr.position.y(), tr.position.z(), tr.velocity.x(),

@@ -67,39 +67,66 @@ int main(int argc, char** argv) {
   double duration = 0.0;
   double noise = -1.0;
   SimOptions options;
-  static const option longopts[] = {
-      {"listen", required_argument, nullptr, 'l'},
-      {"pty", no_argument, nullptr, 'p'},
-      {"scene", required_argument, nullptr, 's'},
-      {"period-ms", required_argument, nullptr, 'P'},
-      {"noise", required_argument, nullptr, 'n'},
-      {"duration", required_argument, nullptr, 'd'},
-      {"bad-checksum-every", required_argument, nullptr, 'c'},
-      {"truncate-every", required_argument, nullptr, 't'},
-      {"error-status-every", required_argument, nullptr, 'e'},
-      {"disconnect-every", required_argument, nullptr, 'x'},
-      {"down-ms", required_argument, nullptr, 'D'},
-      {"verbose", no_argument, nullptr, 'v'},
-      {"help", no_argument, nullptr, 'h'},
-      {nullptr, 0, nullptr, 0}};
+  static const option longopts[] = {{"listen", required_argument, nullptr, 'l'},
+                                    {"pty", no_argument, nullptr, 'p'},
+                                    {"scene", required_argument, nullptr, 's'},
+                                    {"period-ms", required_argument, nullptr, 'P'},
+                                    {"noise", required_argument, nullptr, 'n'},
+                                    {"duration", required_argument, nullptr, 'd'},
+                                    {"bad-checksum-every", required_argument, nullptr, 'c'},
+                                    {"truncate-every", required_argument, nullptr, 't'},
+                                    {"error-status-every", required_argument, nullptr, 'e'},
+                                    {"disconnect-every", required_argument, nullptr, 'x'},
+                                    {"down-ms", required_argument, nullptr, 'D'},
+                                    {"verbose", no_argument, nullptr, 'v'},
+                                    {"help", no_argument, nullptr, 'h'},
+                                    {nullptr, 0, nullptr, 0}};
   try {
     int opt;
     while ((opt = getopt_long(argc, argv, "", longopts, nullptr)) != -1) {
       switch (opt) {
-        case 'l': listen = optarg; break;
-        case 'p': pty = true; break;
-        case 's': scene_file = optarg; break;
-        case 'P': options.scan_period_s = toInt(optarg, "--period-ms") / 1000.0; break;
-        case 'n': noise = toDouble(optarg, "--noise"); break;
-        case 'd': duration = toDouble(optarg, "--duration"); break;
-        case 'c': options.faults.bad_checksum_every = toInt(optarg, "--bad-checksum-every"); break;
-        case 't': options.faults.truncate_every = toInt(optarg, "--truncate-every"); break;
-        case 'e': options.faults.error_status_every = toInt(optarg, "--error-status-every"); break;
-        case 'x': options.faults.disconnect_every = toInt(optarg, "--disconnect-every"); break;
-        case 'D': options.faults.down_s = toInt(optarg, "--down-ms") / 1000.0; break;
-        case 'v': options.verbose = true; break;
-        case 'h': usage(stdout); return 0;
-        default: usage(stderr); return 2;
+        case 'l':
+          listen = optarg;
+          break;
+        case 'p':
+          pty = true;
+          break;
+        case 's':
+          scene_file = optarg;
+          break;
+        case 'P':
+          options.scan_period_s = toInt(optarg, "--period-ms") / 1000.0;
+          break;
+        case 'n':
+          noise = toDouble(optarg, "--noise");
+          break;
+        case 'd':
+          duration = toDouble(optarg, "--duration");
+          break;
+        case 'c':
+          options.faults.bad_checksum_every = toInt(optarg, "--bad-checksum-every");
+          break;
+        case 't':
+          options.faults.truncate_every = toInt(optarg, "--truncate-every");
+          break;
+        case 'e':
+          options.faults.error_status_every = toInt(optarg, "--error-status-every");
+          break;
+        case 'x':
+          options.faults.disconnect_every = toInt(optarg, "--disconnect-every");
+          break;
+        case 'D':
+          options.faults.down_s = toInt(optarg, "--down-ms") / 1000.0;
+          break;
+        case 'v':
+          options.verbose = true;
+          break;
+        case 'h':
+          usage(stdout);
+          return 0;
+        default:
+          usage(stderr);
+          return 2;
       }
     }
     if (optind != argc || options.scan_period_s <= 0.0) {

@@ -19,13 +19,13 @@ using Vec3d = Vec3<double>;
 /// axis, angles counter-clockwise about z (SCIP: step numbers increase
 /// counter-clockwise seen from above); the beams lie in the s-frame XY plane.
 struct Scan {
-  double host_time_s = 0.0;           ///< steady-clock time the scan was decoded [s]
-  std::uint32_t sensor_time_ms = 0;   ///< sensor time stamp [ms], 24-bit wrap
-  int first_step = 0;                 ///< step of beam 0
-  int cluster = 1;                    ///< steps per beam
-  int ares = 1440;                    ///< steps per turn (PP ARES)
-  int afrt = 540;                     ///< front step (PP AFRT)
-  std::vector<float> ranges_m;        ///< [m]; NaN = no point (error code or out of [DMIN, DMAX])
+  double host_time_s = 0.0;          ///< steady-clock time the scan was decoded [s]
+  std::uint32_t sensor_time_ms = 0;  ///< sensor time stamp [ms], 24-bit wrap
+  int first_step = 0;                ///< step of beam 0
+  int cluster = 1;                   ///< steps per beam
+  int ares = 1440;                   ///< steps per turn (PP ARES)
+  int afrt = 540;                    ///< front step (PP AFRT)
+  std::vector<float> ranges_m;       ///< [m]; NaN = no point (error code or out of [DMIN, DMAX])
 
   /// Angle of beam i in the sensor frame [rad] (the centre of its step group).
   double angle(std::size_t i) const {

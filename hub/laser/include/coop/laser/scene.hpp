@@ -44,14 +44,30 @@ struct Wall {
   Vec3d b = Vec3d::Zero();
 };
 
+/// A scene at one instant, projected into the sensor's scan plane (sensor
+/// frame x, y): circles and segments, ready for many rays.
+struct PlaneGeometry {
+  struct Circle {
+    double x, y, r;
+  };
+  struct Segment {
+    double ax, ay, bx, by;
+  };
+  std::vector<Circle> circles;
+  std::vector<Segment> segments;
+
+  /// Range [m] along the sensor-frame angle theta, +inf when nothing is hit.
+  double cast(double theta) const;
+};
+
 struct Scene {
   ScanMount mount = ScanMount::paperDefault();
   std::vector<Stick> sticks;
   std::vector<Wall> walls;
   std::vector<RobotBody> robots;
-  double robot_radius = 0.06;   ///< [m] capsule radius of the robots' bodies
-  double noise_m = 0.0;         ///< standard deviation of range noise [m]
-  std::uint32_t seed = 1;       ///< noise seed
+  double robot_radius = 0.06;  ///< [m] capsule radius of the robots' bodies
+  double noise_m = 0.0;        ///< standard deviation of range noise [m]
+  std::uint32_t seed = 1;      ///< noise seed
 
   /// The paper's set-up: robot 1 at the origin, robot 2 at (0.956, 0, 0)
   /// facing it, both in the ready pose holding the object at z = 0.487
@@ -69,9 +85,12 @@ struct Scene {
   static Scene fromJson(const std::string& text);
   static Scene fromFile(const std::string& path);
 
+  /// The scene at time t in the scan plane.
+  PlaneGeometry planeGeometry(double t) const;
+
   /// Range [m] from the sensor along the sensor-frame angle theta at time t,
-  /// +inf when nothing is hit (no noise).
-  double rayCast(double theta, double t) const;
+  /// +inf when nothing is hit (no noise). For many rays use planeGeometry().
+  double rayCast(double theta, double t) const { return planeGeometry(t).cast(theta); }
 };
 
 }  // namespace coop::laser

@@ -90,23 +90,23 @@ class ScipDecoder {
   bool line_overflow_ = false;
   State state_ = State::kEcho;
   ScipFrame frame_;
-  std::size_t scan_chars_ = 0;      ///< characters per value (0: not a scan command)
-  std::size_t expected_data_ = 0;   ///< data characters the echo announces
-  std::string data_;                ///< data block collected so far
+  std::size_t scan_chars_ = 0;     ///< characters per value (0: not a scan command)
+  std::size_t expected_data_ = 0;  ///< data characters the echo announces
+  std::string data_;               ///< data block collected so far
   std::size_t reply_lines_ = 0;
   DecoderStats stats_;
 };
 
 /// Sensor geometry read from the PP reply (SCIP 2.0 names).
 struct SensorParams {
-  std::string model;     ///< MODL
+  std::string model;       ///< MODL
   std::uint32_t dmin = 0;  ///< DMIN: shortest valid range [mm]
   std::uint32_t dmax = 0;  ///< DMAX: longest valid range [mm]
-  int ares = 0;          ///< ARES: steps per full turn
-  int amin = 0;          ///< AMIN: first measurable step
-  int amax = 0;          ///< AMAX: last measurable step
-  int afrt = 0;          ///< AFRT: step of the front direction (angle 0)
-  int scan_rpm = 0;      ///< SCAN: motor speed [rpm]
+  int ares = 0;            ///< ARES: steps per full turn
+  int amin = 0;            ///< AMIN: first measurable step
+  int amax = 0;            ///< AMAX: last measurable step
+  int afrt = 0;            ///< AFRT: step of the front direction (angle 0)
+  int scan_rpm = 0;        ///< SCAN: motor speed [rpm]
 
   /// The UTM-30LX's values (the emulator's defaults).
   static SensorParams utm30lx();

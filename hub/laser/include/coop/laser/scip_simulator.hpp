@@ -29,7 +29,7 @@ struct SimOptions {
   SensorParams params = SensorParams::utm30lx();
   double scan_period_s = 0.025;  ///< one scan per period (UTM-30LX: 25 ms)
   FaultOptions faults;
-  bool verbose = false;          ///< log commands and connections to stderr
+  bool verbose = false;  ///< log commands and connections to stderr
 };
 
 class ScipSimulator {
@@ -88,7 +88,7 @@ class ScipSimulator {
   // Per-connection streaming state.
   bool laser_on_ = false;
   bool streaming_ = false;
-  std::string stream_cmd_;   ///< "MD" or "MS"
+  std::string stream_cmd_;  ///< "MD" or "MS"
   int stream_start_ = 0, stream_end_ = 0, stream_cluster_ = 1, stream_skip_ = 0;
   int stream_left_ = 0;      ///< scans left; 0 = continuous
   std::string stream_tail_;  ///< ";string" part of the command, echoed
