@@ -37,10 +37,20 @@ endif()
 # libFuzzer target for the decoder, built with clang++ beside the main build
 # (whatever the main compiler is), when clang++ is available.
 find_program(COOP_CLANGXX NAMES clang++ clang++-14)
+set(_fuzz_default OFF)
 if(COOP_CLANGXX)
-  set(_fuzz_default ON)
-else()
-  set(_fuzz_default OFF)
+  # clang++ without its sanitizer runtimes (libclang-rt-*-dev) cannot link a fuzzer.
+  set(_probe ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cpp)
+  file(WRITE ${_probe}
+       "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }\n")
+  execute_process(COMMAND ${COOP_CLANGXX} -fsanitize=fuzzer,address,undefined ${_probe}
+                          -o ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe
+                  RESULT_VARIABLE _probe_rc OUTPUT_QUIET ERROR_QUIET)
+  if(_probe_rc EQUAL 0)
+    set(_fuzz_default ON)
+  else()
+    message(STATUS "clang++ cannot link -fsanitize=fuzzer: the SCIP fuzz target is off")
+  endif()
 endif()
 option(COOP_LASER_FUZZ "Build the SCIP decoder libFuzzer target (needs clang++)" ${_fuzz_default})
 if(COOP_LASER_FUZZ)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "coop/laser/error.hpp"
 #include "coop/laser/obstacle_extractor.hpp"
@@ -149,6 +150,23 @@ TEST(ObstacleExtractor, MovedRobotBodiesAreFilteredWhereTheyAreNow) {
   stale_bodies.setRobotBodies(Scene::paperRobots());
   t = 0.0;
   EXPECT_FALSE(run(stale_bodies, emptyPaperScene(), moved, 6, t).empty());
+}
+
+TEST(ObstacleExtractor, NonFiniteRobotPointsAreIgnored) {
+  // A robot reporting NaN POIs must not disable the filter for the others
+  // nor swallow the whole scan.
+  std::vector<RobotBody> bodies = Scene::paperRobots();
+  RobotBody broken;
+  broken.pois = {Vec3d(0.5, 0, 0.9), Vec3d::Constant(std::numeric_limits<double>::quiet_NaN())};
+  bodies.push_back(broken);
+  Scene scene = emptyPaperScene();
+  scene.sticks = {stickAt(0.15, 0.95)};
+  ObstacleExtractor ex(paperConfig());
+  ex.setRobotBodies(bodies);
+  double t = 0.0;
+  const auto tracks = run(ex, emptyPaperScene(), scene, 5, t);
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_LT((tracks[0].position - Vec3d(0.15, 0, 0.95)).norm(), 0.01);
 }
 
 TEST(ObstacleExtractor, TheLearnedBackgroundIsSubtracted) {

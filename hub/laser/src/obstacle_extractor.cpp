@@ -21,8 +21,12 @@ ObstacleExtractor::ObstacleExtractor(ExtractorConfig config)
 
 void ObstacleExtractor::setRobotBodies(const std::vector<RobotBody>& bodies) {
   body_.clear();
+  boxes_.clear();
   const double r2 = config_.body_radius_m * config_.body_radius_m;
+  const double inflate = std::max(config_.body_radius_m, config_.object_radius_m);
   for (const RobotBody& b : bodies) {
+    BodyBox box{Vec3d::Constant(std::numeric_limits<double>::infinity()),
+                Vec3d::Constant(-std::numeric_limits<double>::infinity()), body_.size(), 0};
     for (std::size_t i = 0; i + 1 < b.pois.size(); ++i) {
       if (!b.pois[i].allFinite() || !b.pois[i + 1].allFinite()) continue;
       const Vec3d ab = b.pois[i + 1] - b.pois[i];
@@ -33,6 +37,15 @@ void ObstacleExtractor::setRobotBodies(const std::vector<RobotBody>& bodies) {
       body_.push_back(Segment{b.pois.back(), Vec3d::Zero(), 0.0,
                               config_.object_radius_m * config_.object_radius_m});
     }
+    for (const Vec3d& p : b.pois) {
+      if (!p.allFinite()) continue;
+      box.lo = box.lo.cwiseMin(p);
+      box.hi = box.hi.cwiseMax(p);
+    }
+    box.lo.array() -= inflate;
+    box.hi.array() += inflate;
+    box.end = body_.size();
+    if (box.end > box.begin) boxes_.push_back(box);
   }
 }
 
@@ -84,10 +97,14 @@ void ObstacleExtractor::learnBackground(const Scan& scan) {
 }
 
 bool ObstacleExtractor::onBody(const Vec3d& p) const {
-  for (const Segment& s : body_) {
-    const Vec3d ap = p - s.a;
-    const double t = std::clamp(ap.dot(s.ab) * s.inv_len2, 0.0, 1.0);
-    if ((ap - t * s.ab).squaredNorm() < s.radius2) return true;
+  for (const BodyBox& box : boxes_) {
+    if (!inBox(p, box.lo, box.hi)) continue;
+    for (std::size_t k = box.begin; k < box.end; ++k) {
+      const Segment& s = body_[k];
+      const Vec3d ap = p - s.a;
+      const double t = std::clamp(ap.dot(s.ab) * s.inv_len2, 0.0, 1.0);
+      if ((ap - t * s.ab).squaredNorm() < s.radius2) return true;
+    }
   }
   return false;
 }

@@ -76,7 +76,9 @@ ScipDecoder::ScipDecoder(std::size_t max_line) : max_line_(max_line) { line_.res
 void ScipDecoder::reset() {
   line_.clear();
   line_overflow_ = false;
-  if (state_ != State::kEcho && state_ != State::kSkip && isScanFrame()) ++stats_.dropped_scans;
+  if ((state_ == State::kTimestamp || state_ == State::kData) && isScanFrame()) {
+    ++stats_.dropped_scans;
+  }
   state_ = State::kEcho;
   data_.clear();
 }

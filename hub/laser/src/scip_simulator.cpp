@@ -126,8 +126,12 @@ void ScipSimulator::serveFd(int fd) {
   serve_fd_ = fd;
   stop_ = false;
   thread_ = std::thread([this] {
+    // A terminal outlives its users: serve the next one after a client closes it.
     connections_++;
-    (void)serveConnection(serve_fd_);
+    while (!stop_) {
+      (void)serveConnection(serve_fd_);
+      if (!stop_) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
   });
 }
 
@@ -198,7 +202,7 @@ ScipSimulator::Served ScipSimulator::serveConnection(int fd) {
     if (drop_requested_) return Served::kDropped;
     if (streaming_ && steadySeconds() >= next_scan_) {
       if (!sendScan(fd)) return Served::kPeerClosed;
-      next_scan_ += options_.scan_period_s;
+      next_scan_ += options_.scan_period_s * (stream_skip_ + 1);  // MD's skip count
       const double now = steadySeconds();
       if (next_scan_ < now - options_.scan_period_s) next_scan_ = now + options_.scan_period_s;
       ++scans_this_connection;

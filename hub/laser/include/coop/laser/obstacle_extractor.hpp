@@ -116,6 +116,13 @@ class ObstacleExtractor {
   bool background_ready_ = false;
   // Self-filter.
   std::vector<Segment> body_;
+  /// Per robot: a box around its inflated capsules and its range in body_
+  /// (most points are far from every robot: one box test instead of ~5 capsules).
+  struct BodyBox {
+    Vec3d lo, hi;
+    std::size_t begin, end;
+  };
+  std::vector<BodyBox> boxes_;
   // Per-scan scratch.
   std::vector<std::uint8_t> keep_;
   std::vector<Vec3d> points_;
