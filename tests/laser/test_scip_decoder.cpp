@@ -231,6 +231,14 @@ TEST(ScipDecoder, GarbageLinesBeforeAReplyAreSkipped) {
   EXPECT_GE(d.stats().resyncs, 1u);
 }
 
+TEST(ScipDecoder, AScip11ReplyDoesNotHideTheNextFrame) {
+  // An old URG-04LX answers "SCIP2.0" in SCIP 1.1: a status without checksum.
+  ScipDecoder d;
+  const auto frames = decodeAll(d, "SCIP2.0\n0\n\n" + kUtm30lxPp);
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].reply.command, "PP");
+}
+
 TEST(ScipDecoder, AnOverlongLineIsGarbage) {
   ScipDecoder d(128);
   const auto frames = decodeAll(d, std::string(5000, 'A') + "\n\n" + kHandMadeScan);

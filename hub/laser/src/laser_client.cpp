@@ -159,8 +159,10 @@ bool LaserClient::awaitReply(const std::string& command, ScipReply& reply) {
 
 bool LaserClient::handshake() {
   ScipReply reply;
-  // Stop any stream left running, then read the sensor's identity and geometry.
-  transport_->write("QT\n");
+  // Older URG-04LX firmware starts in SCIP 1.1: "SCIP2.0" switches it (a
+  // SCIP 2.0 sensor rejects the command; either reply is skipped below). Then
+  // stop any stream left running and read the sensor's identity and geometry.
+  transport_->write("SCIP2.0\nQT\n");
   if (!awaitReply("QT", reply)) return false;
   transport_->write("VV\n");
   if (!awaitReply("VV", reply) || reply.status != "00") return false;
