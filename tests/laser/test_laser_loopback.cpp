@@ -261,6 +261,24 @@ TEST(LaserLoopback, AsksForTheStepRangeThePpReplyGives) {
   EXPECT_EQ(lb.next(seq).size(), 701u);
 }
 
+TEST(LaserLoopback, AConfiguredStepRangeAndClusterAreRequested) {
+  LaserClientConfig c = fastConfig();
+  c.start_step = 180;
+  c.end_step = 900;
+  c.cluster = 2;
+  Scene scene = emptyPaperScene();
+  scene.sticks = {stickAt(0.478, 0.9)};
+  Loopback lb(scene, SimOptions{}, c);
+  std::uint64_t seq = 0;
+  const Scan s = lb.next(seq);
+  ASSERT_EQ(s.size(), 361u);  // ceil(721 / 2)
+  EXPECT_EQ(s.first_step, 180);
+  EXPECT_EQ(s.cluster, 2);
+  // Beam 180 covers steps 540 and 541 (straight down): it sees the stick.
+  EXPECT_NEAR(s.angle(180), 0.5 * 2.0 * Scan::kPiD / 1440.0, 1e-12);
+  EXPECT_NEAR(s.ranges_m[180], 1.2f - 0.9f - 0.015f, 0.0015f);
+}
+
 TEST(LaserLoopback, TheSerialTransportWorksOverAPseudoTerminal) {
   const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
   ASSERT_GE(master, 0);
