@@ -1,0 +1,169 @@
+#include "scenario_json.hpp"
+
+#include <cmath>
+
+namespace coop::tools {
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void fail(const std::string& field, const std::string& what) {
+  throw ScenarioError(field + ": " + what);
+}
+
+double number(const json& v, const std::string& field) {
+  if (!v.is_number()) fail(field, "expected a number");
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) fail(field, "not a finite number");
+  return x;
+}
+
+template <int N>
+Eigen::Matrix<double, N, 1> vector(const json& v, const std::string& field) {
+  if (!v.is_array()) fail(field, "expected a list of " + std::to_string(N) + " numbers");
+  if (v.size() != static_cast<std::size_t>(N)) {
+    fail(field, "expected " + std::to_string(N) + " numbers, got " + std::to_string(v.size()));
+  }
+  Eigen::Matrix<double, N, 1> out;
+  for (int i = 0; i < N; ++i) {
+    out(i) = number(v[static_cast<std::size_t>(i)], field + "[" + std::to_string(i) + "]");
+  }
+  return out;
+}
+
+/// A number (times identity), a list (the diagonal) or a list of N rows.
+template <int N>
+Eigen::Matrix<double, N, N> matrix(const json& v, const std::string& field) {
+  if (v.is_number()) return number(v, field) * Eigen::Matrix<double, N, N>::Identity();
+  if (!v.is_array()) fail(field, "expected a number, a list (diagonal) or a list of rows");
+  if (v.size() != static_cast<std::size_t>(N)) {
+    fail(field, "expected " + std::to_string(N) + " entries, got " + std::to_string(v.size()));
+  }
+  Eigen::Matrix<double, N, N> out = Eigen::Matrix<double, N, N>::Zero();
+  if (v[0].is_array()) {
+    for (int r = 0; r < N; ++r) {
+      out.row(r) = vector<N>(v[static_cast<std::size_t>(r)], field + "[" + std::to_string(r) + "]")
+                       .transpose();
+    }
+  } else {
+    out.diagonal() = vector<N>(v, field);
+  }
+  return out;
+}
+
+Transform<double> pose(const json& v, const std::string& field) {
+  if (!v.is_object()) fail(field, "expected a pose {\"p\":[x,y,z],\"q\":[w,x,y,z]}");
+  if (!v.contains("p")) fail(field + ".p", "missing");
+  if (!v.contains("q")) fail(field + ".q", "missing");
+  Transform<double> T;
+  T.p = vector<3>(v["p"], field + ".p");
+  const Eigen::Vector4d q = vector<4>(v["q"], field + ".q");
+  const double n = q.norm();
+  if (std::abs(n - 1.0) > 1e-3) {
+    fail(field + ".q", "not a unit quaternion (norm " + std::to_string(n) + ")");
+  }
+  T.R = rotationFromQuaternion(Quat<double>(q(0), q(1), q(2), q(3)));
+  return T;
+}
+
+const json& required(const json& obj, const char* key, const std::string& field) {
+  if (!obj.is_object() || !obj.contains(key))
+    fail(field.empty() ? key : field + "." + key, "missing");
+  return obj[key];
+}
+
+void parseParams(const json& p, Params<double>& out) {
+  if (!p.is_object()) fail("params", "expected an object");
+  const auto has = [&](const char* k) { return p.contains(k); };
+  const auto at = [&](const char* k) { return "params." + std::string(k); };
+  if (has("K_trp")) out.K_trp = matrix<6>(p["K_trp"], at("K_trp"));
+  if (has("W1")) out.W1 = matrix<6>(p["W1"], at("W1"));
+  if (has("K_obs")) out.K_obs = matrix<3>(p["K_obs"], at("K_obs"));
+  if (has("W_obs")) out.W_obs = matrix<3>(p["W_obs"], at("W_obs"));
+  if (has("K_mpb")) out.K_mpb = matrix<7>(p["K_mpb"], at("K_mpb"));
+  if (has("W3")) out.W3 = matrix<7>(p["W3"], at("W3"));
+  if (has("q_mpb")) out.q_mpb = vector<7>(p["q_mpb"], at("q_mpb"));
+  const std::pair<const char*, double*> scalars[] = {
+      {"r_obs", &out.r_obs},
+      {"T_itr", &out.T_itr},
+      {"dt_itr", &out.dt_itr},
+      {"obstacle_band", &out.obstacle_band},
+      {"limit_margin", &out.limit_margin},
+      {"K_lim", &out.K_lim},
+      {"W_lim", &out.W_lim},
+      {"damping_sigma", &out.damping_sigma},
+      {"q_tolerance", &out.q_tolerance},
+      {"early_exit_qdot", &out.early_exit_qdot},
+  };
+  for (const auto& [key, target] : scalars) {
+    if (has(key)) *target = number(p[key], at(key));
+  }
+  if (has("obstacle_law")) {
+    const json& law = p["obstacle_law"];
+    if (law == "paper") {
+      out.obstacle_law = ObstacleLaw::kPaper;
+    } else if (law == "smooth") {
+      out.obstacle_law = ObstacleLaw::kSmooth;
+    } else {
+      fail(at("obstacle_law"), "expected \"paper\" or \"smooth\"");
+    }
+  }
+  const Status s = validateParams(out);
+  if (s != Status::kOk)
+    fail("params", std::string("rejected by the planner (") + toString(s) + ")");
+}
+
+}  // namespace
+
+Scenario parseScenario(const json& doc) {
+  if (!doc.is_object()) fail("scenario", "expected a JSON object");
+  Scenario s;
+  if (doc.contains("params")) parseParams(doc["params"], s.params);
+  s.w_T_goal = pose(required(doc, "object_goal", ""), "object_goal");
+  if (doc.contains("obstacles")) {
+    const json& list = doc["obstacles"];
+    if (!list.is_array()) fail("obstacles", "expected a list");
+    if (list.size() > kMaxObstacles) {
+      fail("obstacles", "at most " + std::to_string(kMaxObstacles) + " obstacles");
+    }
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string f = "obstacles[" + std::to_string(i) + "]";
+      const Vec3<double> p = vector<3>(required(list[i], "p", f), f + ".p");
+      if (list[i].contains("dir")) {
+        const Vec3<double> d = vector<3>(list[i]["dir"], f + ".dir");
+        if (d.norm() < 1e-9) fail(f + ".dir", "a line needs a non-zero direction");
+        (void)s.obstacles.push(Obstacle<double>::line(p, d));
+      } else {
+        (void)s.obstacles.push(Obstacle<double>::point(p));
+      }
+    }
+  }
+  const json& robots = required(doc, "robots", "");
+  if (!robots.is_array() || robots.empty()) fail("robots", "expected a non-empty list");
+  if (robots.size() > kMaxRobots)
+    fail("robots", "at most " + std::to_string(kMaxRobots) + " robots");
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    const std::string f = "robots[" + std::to_string(r) + "]";
+    s.robots[r].w_T_b = pose(required(robots[r], "base", f), f + ".base");
+    s.robots[r].ee_T_obj = pose(required(robots[r], "ee_T_obj", f), f + ".ee_T_obj");
+    s.q[r] = vector<7>(required(robots[r], "q", f), f + ".q");
+    if (validateJoints<double, PandaModel>(s.q[r], s.params.q_tolerance) != Status::kOk) {
+      fail(f + ".q", "outside the joint limits");
+    }
+  }
+  s.robot_count = static_cast<int>(robots.size());
+  return s;
+}
+
+nlohmann::json poseToJson(const Transform<double>& T) {
+  const Quat<double> q = quaternionFromRotation(T.R);
+  return {{"p", {T.p.x(), T.p.y(), T.p.z()}}, {"q", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+nlohmann::json jointsToJson(const JointVector<double>& q) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int i = 0; i < q.size(); ++i) out.push_back(q(i));
+  return out;
+}
+
+}  // namespace coop::tools

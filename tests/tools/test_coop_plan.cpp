@@ -1,0 +1,166 @@
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "coop/planner.hpp"
+
+namespace {
+
+using nlohmann::json;
+
+struct ProcessResult {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+// Runs a command with `input` on stdin; captures stdout and stderr.
+ProcessResult runProcess(const std::string& command, const std::string& input) {
+  const std::string in_file = testing::TempDir() + "/coop_plan_in.json";
+  const std::string err_file = testing::TempDir() + "/coop_plan_err.txt";
+  std::ofstream(in_file) << input;
+  ProcessResult r;
+  FILE* pipe = popen((command + " < " + in_file + " 2> " + err_file).c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
+  return r;
+}
+
+std::string paperScenario() {
+  std::ifstream in(std::string(COOP_SCENARIO_DIR) + "/paper_two_arms.json");
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+coop::Vec3<double> vec3(const json& v) {
+  return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+}
+
+TEST(CoopPlan, PlansThePaperScenarioAndEveryRobotHoldsTheAgreement) {
+  const ProcessResult r = runProcess(COOP_PLAN_BIN, paperScenario());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json out = json::parse(r.out);
+  ASSERT_EQ(out["robots"].size(), 2u);
+  const coop::Vec3<double> agreed = vec3(out["T_obj_d"]["p"]);
+  const coop::Vec3<double> p0 = vec3(out["robots"][0]["T_obj_d0"]["p"]);
+  const coop::Vec3<double> p1 = vec3(out["robots"][1]["T_obj_d0"]["p"]);
+  EXPECT_GT((p0 - p1).norm(), 0.01);                    // the stick moves robot 1's proposal
+  EXPECT_LT((0.5 * (p0 + p1) - agreed).norm(), 1e-12);  // the agreement is their mean
+  for (const auto& robot : out["robots"]) {
+    EXPECT_LT((vec3(robot["T_obj"]["p"]) - agreed).norm(), 1e-3);
+    EXPECT_EQ(robot["q_d"].size(), 7u);
+    EXPECT_EQ(robot["q_d0"].size(), 7u);
+    EXPECT_TRUE(robot["limits_ok"].get<bool>());
+    EXPECT_EQ(robot["status"], "ok");
+    EXPECT_GE(robot["local_cost"]["trp"].get<double>(), 0.0);
+    EXPECT_TRUE(robot["convergence"].contains("local_qdot"));
+  }
+}
+
+TEST(CoopPlan, ReadsAFileArgumentLikeStdin) {
+  const ProcessResult a = runProcess(COOP_PLAN_BIN, paperScenario());
+  const ProcessResult b =
+      runProcess(std::string(COOP_PLAN_BIN) + " " + COOP_SCENARIO_DIR + "/paper_two_arms.json", "");
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_EQ(a.out, b.out);
+}
+
+TEST(CoopPlan, NumbersRoundTripExactly) {
+  const ProcessResult r = runProcess(COOP_PLAN_BIN, paperScenario());
+  ASSERT_EQ(r.code, 0);
+  const json out = json::parse(r.out);
+  const double x = out["robots"][0]["q_d"][1].get<double>();
+  char text[64];
+  std::snprintf(text, sizeof text, "%.17g", x);
+  EXPECT_EQ(std::stod(text), x);
+  EXPECT_NE(r.out.find(std::to_string(x).substr(0, 6)), std::string::npos);
+}
+
+struct BadCase {
+  const char* what;
+  std::function<void(json&)> mutate;
+  const char* field;  // must appear in the one-line error
+};
+
+TEST(CoopPlan, BadInputGetsAOneLineErrorNamingTheFieldAndExitCode2) {
+  const std::vector<BadCase> cases = {
+      {"missing goal", [](json& j) { j.erase("object_goal"); }, "object_goal"},
+      {"missing robots", [](json& j) { j.erase("robots"); }, "robots"},
+      {"short q", [](json& j) { j["robots"][1]["q"].erase(6); }, "robots[1].q"},
+      {"string in q", [](json& j) { j["robots"][0]["q"][2] = "x"; }, "robots[0].q[2]"},
+      {"huge number", [](json& j) { j["robots"][0]["base"]["p"][0] = 12345.678; },
+       "robots[0].base.p[0]"},
+      {"q outside limits", [](json& j) { j["robots"][0]["q"][3] = 0.5; }, "robots[0].q"},
+      {"non-unit quaternion",
+       [](json& j) {
+         j["object_goal"]["q"] = {1, 1, 0, 0};
+       },
+       "object_goal.q"},
+      {"bad matrix",
+       [](json& j) {
+         j["params"]["W3"] = {1, 2};
+       },
+       "params.W3"},
+      {"negative weight", [](json& j) { j["params"]["W_obs"] = -3; }, "params"},
+      {"zero step", [](json& j) { j["params"]["dt_itr"] = 0; }, "params"},
+      {"unknown law", [](json& j) { j["params"]["obstacle_law"] = "magic"; },
+       "params.obstacle_law"},
+      {"line without direction",
+       [](json& j) {
+         j["obstacles"][0]["dir"] = {0, 0, 0};
+       },
+       "obstacles[0].dir"},
+      {"pose without p", [](json& j) { j["robots"][1]["ee_T_obj"].erase("p"); },
+       "robots[1].ee_T_obj.p"},
+  };
+  for (const BadCase& c : cases) {
+    json doc = json::parse(paperScenario());
+    c.mutate(doc);
+    const std::string text = doc.dump();
+    std::string input = text;
+    const std::size_t mark = input.find("12345.678");  // JSON has no literal beyond double range
+    if (mark != std::string::npos) input.replace(mark, 9, "1e400");
+    const ProcessResult r = runProcess(COOP_PLAN_BIN, input);
+    EXPECT_EQ(r.code, 2) << c.what;
+    EXPECT_TRUE(r.out.empty()) << c.what;
+    EXPECT_NE(r.err.find(c.field), std::string::npos) << c.what << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.what << ": " << r.err;
+  }
+}
+
+TEST(CoopPlan, MalformedJsonAndMissingFilesAreReported) {
+  const ProcessResult a = runProcess(COOP_PLAN_BIN, "{\"robots\": [");
+  EXPECT_EQ(a.code, 2);
+  EXPECT_NE(a.err.find("malformed JSON"), std::string::npos);
+  const ProcessResult b =
+      runProcess(std::string(COOP_PLAN_BIN) + " /nonexistent/scenario.json", "");
+  EXPECT_EQ(b.code, 2);
+  EXPECT_NE(b.err.find("cannot open"), std::string::npos);
+}
+
+TEST(CoopKin, PrintsTheReadyPoseAndRejectsBadJointsWithExitCode2) {
+  const ProcessResult ok = runProcess(COOP_KIN_BIN, "");
+  ASSERT_EQ(ok.code, 0);
+  EXPECT_NE(ok.out.find("0.306891"), std::string::npos);
+  EXPECT_NE(ok.out.find("0.486882"), std::string::npos);
+  for (const char* args : {" 1 2 3", " 0 0 x -1 0 0 0", " 0 0 0 0 0 0 0", " --bogus"}) {
+    const ProcessResult bad = runProcess(std::string(COOP_KIN_BIN) + args, "");
+    EXPECT_EQ(bad.code, 2) << args;
+    EXPECT_NE(bad.err.find("coop-kin:"), std::string::npos) << args;
+  }
+}
+
+}  // namespace
