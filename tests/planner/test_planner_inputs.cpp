@@ -23,10 +23,23 @@ struct Inputs {
   RobotSetup<double> robot = s.robots[0];
 };
 
+// A bit pattern no planner writes, with valid values in the bool members (a
+// 0x5a byte is no bool, and the sanitizer build checks every bool it loads).
+void setFlags(LocalResult<double>& r) {
+  r.limit_active = true;
+  r.clamped = true;
+}
+void setFlags(GroupResult<double>& r) {
+  r.limit_active = true;
+  r.clamped = true;
+  r.damped = true;
+}
+
 template <typename Result>
 Result sentinel() {
   Result r;
-  std::memset(static_cast<void*>(&r), 0x5a, sizeof r);  // a bit pattern no planner writes
+  std::memset(static_cast<void*>(&r), 0x5a, sizeof r);
+  setFlags(r);
   return r;
 }
 
