@@ -49,7 +49,7 @@ class ReferenceInterpolator {
     return Status::kOk;
   }
 
-  /// A new reference from the planner; rejected (target kept) unless finite
+  /// The next reference from the planner; rejected (target kept) unless finite
   /// and inside the position limits.
   Status setTarget(const Joints& q_ref) {
     if (!q_ref.allFinite()) return Status::kNonFinite;
@@ -60,7 +60,7 @@ class ReferenceInterpolator {
     return Status::kOk;
   }
 
-  /// Advances one tick and returns the new set-point.
+  /// Advances one tick and returns the updated set-point.
   const Joints& step() {
     for (int i = 0; i < Model::kDof; ++i) {
       const Scalar e = target_(i) - q_(i);
