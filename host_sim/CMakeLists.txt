@@ -1,2 +1,3 @@
 # Host-only tools: demos, the coop-plan JSON tool, benchmarks.
 add_subdirectory(tools)
+add_subdirectory(bench)

@@ -1,39 +1,19 @@
 // Forward kinematics and Jacobians against orocos KDL built from the same
 // modified-DH table with KDL::Frame::DH_Craig1989.
 #include <gtest/gtest.h>
-#include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
 #include <random>
 
 #include "coop/kinematics.hpp"
+#include "support/kdl_panda.hpp"
 #include "support/random_joints.hpp"
 
 namespace coop {
 namespace {
 
-// Craig's T_i = RotX(alpha) TransX(a) RotZ(theta) TransZ(d) = F0 RotZ(theta) TransZ(d):
-// a joint about F0's z through F0's origin, then the DH frame at theta = 0.
-KDL::Chain pandaChain(const Transform<double>& ee_T_obj) {
-  KDL::Chain chain;
-  for (const DhRow& dh : PandaModel::kDh) {
-    const KDL::Frame f0 = KDL::Frame::DH_Craig1989(dh.a, dh.alpha, 0.0, 0.0);
-    chain.addSegment(KDL::Segment(KDL::Joint("", f0.p, f0.M.UnitZ(), KDL::Joint::RotAxis),
-                                  KDL::Frame::DH_Craig1989(dh.a, dh.alpha, dh.d, 0.0)));
-  }
-  chain.addSegment(KDL::Segment(
-      KDL::Joint(KDL::Joint::None),
-      KDL::Frame(KDL::Rotation::RotZ(PandaModel::kHandYaw),
-                 KDL::Vector(0, 0, PandaModel::kFlangeOffset + PandaModel::kHandOffset))));
-  const auto& R = ee_T_obj.R;
-  chain.addSegment(
-      KDL::Segment(KDL::Joint(KDL::Joint::None),
-                   KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2),
-                                            R(2, 0), R(2, 1), R(2, 2)),
-                              KDL::Vector(ee_T_obj.p.x(), ee_T_obj.p.y(), ee_T_obj.p.z()))));
-  return chain;
-}
+using test::pandaChain;
 
 double frameDifference(const KDL::Frame& k, const Transform<double>& t) {
   double worst = 0.0;

@@ -1,0 +1,431 @@
+// coop-bench: coop's LocalOptim and GroupOptim against the peers a user would
+// pick instead, side by side in one run (issue 7, issue 3 "Benchmark"):
+//   coop (fixed size, double and float, default 500 steps and the coarse preset),
+//   the same algorithms with KDL + dynamic-size Eigen (must match to 1e-9),
+//   NLopt on the position-level potential (LD_SLSQP, LD_LBFGS, LN_BOBYQA, LN_COBYLA).
+// Before timing, every peer's result is checked; a mismatch exits with 1.
+//
+// Own flags (the rest goes to Google Benchmark):
+//   --report=FILE       write the accuracy figures and latency statistics as JSON
+//   --calls=N           per-call latency (median, max) over N calls per scenario (default 200)
+//   --worst-case=N      N planner calls on random valid inputs (default 2000; >= 100000 documented)
+//   --realtime          mlockall + SCHED_FIFO for the latency runs, when permitted
+#include <benchmark/benchmark.h>
+#include <sched.h>
+#include <sys/mman.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "kdl_planner.hpp"
+#include "nlopt_peer.hpp"
+#include "potential.hpp"
+#include "scenarios.hpp"
+
+namespace coop::bench {
+namespace {
+
+constexpr double kMatchTolerance = 1e-9;     // KDL peer vs coop [rad]
+constexpr double kOptimumTolerance = 1e-4;   // "same optimum" [rad]
+constexpr double kFixedPointHorizon = 50.0;  // [s] the fully converged fixed point
+const char* const kNloptAlgorithms[] = {"LD_SLSQP", "LD_LBFGS", "LN_BOBYQA", "LN_COBYLA"};
+
+double maxAbs(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return (a - b).cwiseAbs().maxCoeff();
+}
+
+template <typename Scalar>
+JointVector<Scalar> runLocal(const Scenario<Scalar>& s, const Params<Scalar>& params,
+                             PlannerWorkspace<Scalar>& ws, Status& status) {
+  LocalResult<Scalar> out;
+  status = localOptim(s.robot, params, ws, s.q_now, s.w_T_goal, s.obstacles, out);
+  return out.q_d0;
+}
+
+template <typename Scalar>
+JointVector<Scalar> runGroup(const Scenario<Scalar>& s, const Params<Scalar>& params,
+                             PlannerWorkspace<Scalar>& ws, Status& status) {
+  GroupResult<Scalar> out;
+  status = groupOptim(s.robot, params, ws, s.q_now, s.w_T_goal, s.obstacles, out);
+  return out.q_d;
+}
+
+Params<double> smoothParams(double horizon) {
+  Params<double> p;
+  p.obstacle_law = ObstacleLaw::kSmooth;
+  p.T_itr = horizon;
+  return p;
+}
+
+/// Everything checked and measured before the timing runs, per scenario.
+struct Accuracy {
+  std::string scenario;
+  double kdl_local = 0, kdl_group = 0;        // |q_kdl - q_coop|_inf [rad]
+  double coarse_local = 0, coarse_group = 0;  // |q_coarse - q_default|_inf [rad]
+  double float_local = 0, float_group = 0;    // |q_float - q_double|_inf [rad]
+  double coop5_to_fixed = 0;                  // coop 5 s (smooth law) to the fixed point [rad]
+  double coop_horizon_needed = 0;             // [s] for 1e-4
+  double grad_fd_error = 0;                   // max |grad_fd P + b| over test points
+  double b_at_fixed_point = 0;                // |b(q*)|_inf
+  double grad_fd_at_fixed_point = 0;          // |grad_fd P(q*)|_inf
+  struct Nlopt {
+    std::string name;
+    double xtol = 0;  // the loosest xtol_abs that reaches the optimum within 1e-4
+    double error = 0;
+    int evaluations = 0;
+    bool reached = false;
+  };
+  std::vector<Nlopt> nlopt;
+  JointVector<double> fixed_point;
+};
+
+bool checkScenario(const Scenario<double>& s, Accuracy& acc) {
+  bool ok = true;
+  acc.scenario = s.name;
+  PlannerWorkspace<double> ws;
+  Status st = Status::kOk;
+  const Params<double> params;
+  const JointVector<double> q_local = runLocal(s, params, ws, st);
+  ok = ok && st == Status::kOk;
+  const JointVector<double> q_group = runGroup(s, params, ws, st);
+  ok = ok && st == Status::kOk;
+
+  KdlPlanner kdl(s.robot, params);
+  acc.kdl_local = maxAbs(kdl.localOptim(s.q_now, s.w_T_goal, s.obstacles), q_local);
+  acc.kdl_group = maxAbs(kdl.groupOptim(s.q_now, s.w_T_goal, s.obstacles), q_group);
+  ok = ok && acc.kdl_local < kMatchTolerance && acc.kdl_group < kMatchTolerance;
+
+  const Params<double> coarse = coarseStepParams<double>();
+  acc.coarse_local = maxAbs(runLocal(s, coarse, ws, st), q_local);
+  acc.coarse_group = maxAbs(runGroup(s, coarse, ws, st), q_group);
+
+  const Scenario<float> sf = castScenario<float>(s);
+  PlannerWorkspace<float> wsf;
+  const Params<float> pf;
+  acc.float_local = maxAbs(runLocal(sf, pf, wsf, st).cast<double>(), q_local);
+  acc.float_group = maxAbs(runGroup(sf, pf, wsf, st).cast<double>(), q_group);
+
+  // The fixed point of Algorithm 1 under the smooth law, and the potential's check.
+  const JointVector<double> q_star = runLocal(s, smoothParams(kFixedPointHorizon), ws, st);
+  acc.fixed_point = q_star;
+  const PotentialProblem problem =
+      makePotentialProblem(s.robot, smoothParams(5.0), s.w_T_goal, s.obstacles);
+  JointVector<double> grad;
+  potential(problem, q_star, &grad);
+  acc.b_at_fixed_point = grad.cwiseAbs().maxCoeff();
+  acc.grad_fd_at_fixed_point = potentialGradientFd(problem, q_star).cwiseAbs().maxCoeff();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  for (int n = 0; n < 20; ++n) {
+    JointVector<double> q = s.q_now;
+    for (int i = 0; i < PandaModel::kDof; ++i) q(i) += jitter(rng);
+    q = q.cwiseMax(Eigen::Map<const JointVector<double>>(PandaModel::kQMin.data()))
+            .cwiseMin(Eigen::Map<const JointVector<double>>(PandaModel::kQMax.data()));
+    potential(problem, q, &grad);
+    const double scale = std::max(1.0, grad.cwiseAbs().maxCoeff());
+    acc.grad_fd_error = std::max(
+        acc.grad_fd_error, (potentialGradientFd(problem, q) - grad).cwiseAbs().maxCoeff() / scale);
+  }
+  ok = ok && acc.grad_fd_error < 1e-6 && acc.grad_fd_at_fixed_point < 1e-6;
+
+  acc.coop5_to_fixed = maxAbs(runLocal(s, smoothParams(5.0), ws, st), q_star);
+  for (double horizon = 5.0; horizon <= kFixedPointHorizon; horizon += 1.0) {
+    if (maxAbs(runLocal(s, smoothParams(horizon), ws, st), q_star) < kOptimumTolerance) {
+      acc.coop_horizon_needed = horizon;
+      break;
+    }
+  }
+  for (const char* name : kNloptAlgorithms) {
+    Accuracy::Nlopt r{name};
+    for (double xtol = 1e-3; xtol >= 1e-12; xtol /= 10.0) {
+      const NloptRun run = nloptMinimise(problem, name, s.q_now, xtol);
+      r.xtol = xtol;
+      r.error = maxAbs(run.q, q_star);
+      r.evaluations = run.evaluations;
+      if (r.error < kOptimumTolerance) {
+        r.reached = true;
+        break;
+      }
+    }
+    acc.nlopt.push_back(r);
+  }
+  return ok;
+}
+
+void printAccuracy(const Accuracy& a) {
+  std::printf("scenario %s\n", a.scenario.c_str());
+  std::printf("  KDL peer vs coop: local %.2e rad, group %.2e rad (limit %.0e)\n", a.kdl_local,
+              a.kdl_group, kMatchTolerance);
+  std::printf("  coarse preset vs default: local %.2e rad, group %.2e rad\n", a.coarse_local,
+              a.coarse_group);
+  std::printf("  float vs double: local %.2e rad, group %.2e rad\n", a.float_local, a.float_group);
+  std::printf("  potential: |grad_fd P + b| rel %.2e, |b(q*)| %.2e, |grad_fd P(q*)| %.2e\n",
+              a.grad_fd_error, a.b_at_fixed_point, a.grad_fd_at_fixed_point);
+  std::printf("  coop 5 s (smooth law) to the 50 s fixed point: %.2e rad; within 1e-4 after %.0f s\n",
+              a.coop5_to_fixed, a.coop_horizon_needed);
+  for (const auto& n : a.nlopt) {
+    std::printf("  NLopt %-9s xtol_abs %.0e: %.2e rad from the fixed point, %d evaluations%s\n",
+                n.name.c_str(), n.xtol, n.error, n.evaluations, n.reached ? "" : " (NOT reached)");
+  }
+}
+
+// ---- Timing runs (Google Benchmark) ----
+
+template <typename Scalar, bool kGroup>
+void registerCoop(const std::string& name, const Scenario<double>& s0, const Params<Scalar>& p) {
+  const Scenario<Scalar> s = castScenario<Scalar>(s0);
+  benchmark::RegisterBenchmark(name.c_str(), [s, p](benchmark::State& state) {
+    PlannerWorkspace<Scalar> ws;
+    Status st = Status::kOk;
+    for (auto _ : state) {
+      JointVector<Scalar> q = kGroup ? runGroup(s, p, ws, st) : runLocal(s, p, ws, st);
+      benchmark::DoNotOptimize(q);
+    }
+    if (st != Status::kOk) state.SkipWithError("planner failed");
+  });
+}
+
+void registerAll(const std::vector<Scenario<double>>& scenarios,
+                 const std::vector<Accuracy>& accuracy) {
+  for (std::size_t k = 0; k < scenarios.size(); ++k) {
+    const Scenario<double>& s = scenarios[k];
+    const std::string tail = "/" + s.name;
+    registerCoop<double, false>("coop_local/double" + tail, s, Params<double>());
+    registerCoop<float, false>("coop_local/float" + tail, s, Params<float>());
+    registerCoop<double, false>("coop_local/coarse" + tail, s, coarseStepParams<double>());
+    registerCoop<double, true>("coop_group/double" + tail, s, Params<double>());
+    registerCoop<float, true>("coop_group/float" + tail, s, Params<float>());
+    registerCoop<double, true>("coop_group/coarse" + tail, s, coarseStepParams<double>());
+    benchmark::RegisterBenchmark(("kdl_local/double" + tail).c_str(), [s](benchmark::State& st) {
+      KdlPlanner kdl(s.robot, Params<double>());
+      for (auto _ : st) benchmark::DoNotOptimize(kdl.localOptim(s.q_now, s.w_T_goal, s.obstacles));
+    });
+    benchmark::RegisterBenchmark(("kdl_group/double" + tail).c_str(), [s](benchmark::State& st) {
+      KdlPlanner kdl(s.robot, Params<double>());
+      for (auto _ : st) benchmark::DoNotOptimize(kdl.groupOptim(s.q_now, s.w_T_goal, s.obstacles));
+    });
+    // The position-level comparison: coop (smooth law) with its 5 s horizon and
+    // with the horizon that reaches the fixed point within 1e-4, against NLopt.
+    const Accuracy& a = accuracy[k];
+    registerCoop<double, false>("optimum_coop5s/double" + tail, s, smoothParams(5.0));
+    if (a.coop_horizon_needed > 0) {
+      registerCoop<double, false>("optimum_coop_1e-4/double" + tail, s,
+                                  smoothParams(a.coop_horizon_needed));
+    }
+    const PotentialProblem problem =
+        makePotentialProblem(s.robot, smoothParams(5.0), s.w_T_goal, s.obstacles);
+    for (const auto& n : a.nlopt) {
+      const std::string name = "optimum_nlopt_" + n.name + "/double" + tail;
+      const double xtol = n.xtol;
+      const std::string algorithm = n.name;
+      const JointVector<double> q_now = s.q_now;
+      benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) {
+        for (auto _ : st) benchmark::DoNotOptimize(nloptMinimise(problem, algorithm, q_now, xtol));
+      });
+    }
+  }
+}
+
+// ---- Latency statistics (median, p99.9, max per call) ----
+
+struct Latency {
+  std::string name;
+  std::size_t calls = 0;
+  double median_us = 0, p999_us = 0, max_us = 0;
+};
+
+template <typename F>
+Latency measure(const std::string& name, std::size_t calls, F&& call) {
+  std::vector<double> t(calls);
+  for (std::size_t i = 0; i < calls; ++i) {
+    const auto a = std::chrono::steady_clock::now();
+    call(i);
+    const auto b = std::chrono::steady_clock::now();
+    t[i] = std::chrono::duration<double, std::micro>(b - a).count();
+  }
+  std::vector<double> sorted = t;
+  std::sort(sorted.begin(), sorted.end());
+  Latency l{name, calls};
+  l.median_us = sorted[calls / 2];
+  l.p999_us = sorted[std::min(calls - 1, static_cast<std::size_t>(0.999 * double(calls)))];
+  l.max_us = sorted.back();
+  return l;
+}
+
+/// Random valid inputs: q inside the limits, a goal within 0.1 m / 0.3 rad of
+/// the object at q, 0 to 8 point or line obstacles within 0.4 m of the POIs.
+std::vector<Scenario<double>> randomInputs(std::size_t count, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> obstacles(0, 8);
+  std::uniform_int_distribution<int> poi_pick(0, kPoiCount - 1);
+  const Scenario<double> base = paperScenarios()[0];
+  std::vector<Scenario<double>> out;
+  out.reserve(count);
+  for (std::size_t n = 0; n < count; ++n) {
+    Scenario<double> s = base;
+    for (int i = 0; i < PandaModel::kDof; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      s.q_now(i) = PandaModel::kQMin[k] +
+                   (PandaModel::kQMax[k] - PandaModel::kQMin[k]) * (0.5 + 0.5 * unit(rng));
+    }
+    KinematicsData<double> kin;
+    forwardKinematics(kin, s.q_now);
+    s.w_T_goal = s.robot.w_T_b * objectPose(kin, s.robot.ee_T_obj);
+    s.w_T_goal.p += 0.1 * Vec3<double>(unit(rng), unit(rng), unit(rng)) / std::sqrt(3.0);
+    s.w_T_goal.R = expSO3(Vec3<double>(0.3 * Vec3<double>(unit(rng), unit(rng), unit(rng)) /
+                                       std::sqrt(3.0))) *
+                   s.w_T_goal.R;
+    const int count_obs = obstacles(rng);
+    for (int o = 0; o < count_obs; ++o) {
+      const Vec3<double> p =
+          poiWorld(s.robot, s.q_now, kAllPois[static_cast<std::size_t>(poi_pick(rng))]) +
+          0.4 * Vec3<double>(unit(rng), unit(rng), unit(rng)) / std::sqrt(3.0);
+      const Obstacle<double> ob =
+          (o % 2 == 0) ? Obstacle<double>::point(p)
+                       : Obstacle<double>::line(p, Vec3<double>(unit(rng), unit(rng), 1.0));
+      (void)s.obstacles.push(ob);
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<Latency> latencyRuns(const std::vector<Scenario<double>>& scenarios, std::size_t calls,
+                                 std::size_t worst_calls) {
+  std::vector<Latency> out;
+  PlannerWorkspace<double> ws;
+  const Params<double> params;
+  Status st = Status::kOk;
+  for (const Scenario<double>& s : scenarios) {
+    out.push_back(measure("coop_local/double/" + s.name, calls, [&](std::size_t) {
+      benchmark::DoNotOptimize(runLocal(s, params, ws, st));
+    }));
+    out.push_back(measure("coop_group/double/" + s.name, calls, [&](std::size_t) {
+      benchmark::DoNotOptimize(runGroup(s, params, ws, st));
+    }));
+  }
+  if (worst_calls > 0) {
+    // Inputs generated beforehand (one RNG stream), the calls alternate local/group.
+    const std::vector<Scenario<double>> inputs = randomInputs(std::min<std::size_t>(worst_calls, 4096), 7);
+    std::size_t failures = 0;
+    out.push_back(measure("random_inputs/local", worst_calls / 2, [&](std::size_t i) {
+      const Scenario<double>& s = inputs[i % inputs.size()];
+      benchmark::DoNotOptimize(runLocal(s, params, ws, st));
+      failures += st != Status::kOk;
+    }));
+    out.push_back(measure("random_inputs/group", worst_calls - worst_calls / 2, [&](std::size_t i) {
+      const Scenario<double>& s = inputs[i % inputs.size()];
+      benchmark::DoNotOptimize(runGroup(s, params, ws, st));
+      failures += st != Status::kOk;
+    }));
+    if (failures > 0) std::printf("random inputs: %zu calls returned an error\n", failures);
+  }
+  return out;
+}
+
+bool startsWith(const char* arg, const char* prefix) {
+  return std::strncmp(arg, prefix, std::strlen(prefix)) == 0;
+}
+
+}  // namespace
+}  // namespace coop::bench
+
+int main(int argc, char** argv) {
+  using namespace coop::bench;
+  std::string report;
+  std::size_t calls = 200;
+  std::size_t worst_calls = 2000;
+  bool realtime = false;
+  std::vector<char*> rest{argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    if (startsWith(argv[i], "--report=")) {
+      report = argv[i] + 9;
+    } else if (startsWith(argv[i], "--calls=")) {
+      calls = std::stoul(argv[i] + 8);
+    } else if (startsWith(argv[i], "--worst-case=")) {
+      worst_calls = std::stoul(argv[i] + 13);
+    } else if (std::strcmp(argv[i], "--realtime") == 0) {
+      realtime = true;
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  int bench_argc = static_cast<int>(rest.size());
+  benchmark::Initialize(&bench_argc, rest.data());
+  if (benchmark::ReportUnrecognizedArguments(bench_argc, rest.data())) return 2;
+
+  const std::vector<Scenario<double>> scenarios = paperScenarios();
+  std::vector<Accuracy> accuracy;
+  bool ok = true;
+  for (const Scenario<double>& s : scenarios) {
+    Accuracy a;
+    ok = checkScenario(s, a) && ok;
+    printAccuracy(a);
+    accuracy.push_back(a);
+  }
+  if (!ok) {
+    std::fprintf(stderr, "coop-bench: a peer's result does not match coop's (see above)\n");
+    return 1;
+  }
+
+  bool rt_granted = false;
+  if (realtime) {
+    sched_param sp{};
+    sp.sched_priority = 10;
+    rt_granted = mlockall(MCL_CURRENT | MCL_FUTURE) == 0 &&
+                 sched_setscheduler(0, SCHED_FIFO, &sp) == 0;
+    std::printf("realtime (mlockall + SCHED_FIFO): %s\n", rt_granted ? "granted" : "not permitted");
+  }
+  const std::vector<Latency> latency = latencyRuns(scenarios, calls, worst_calls);
+  if (realtime && rt_granted) {
+    sched_param sp{};
+    sched_setscheduler(0, SCHED_OTHER, &sp);
+  }
+  for (const Latency& l : latency) {
+    std::printf("latency %-36s %7zu calls: median %8.1f us, p99.9 %8.1f us, max %8.1f us\n",
+                l.name.c_str(), l.calls, l.median_us, l.p999_us, l.max_us);
+  }
+
+  if (!report.empty()) {
+    nlohmann::json j;
+    for (const Accuracy& a : accuracy) {
+      nlohmann::json s = {{"kdl_local", a.kdl_local},
+                          {"kdl_group", a.kdl_group},
+                          {"coarse_local", a.coarse_local},
+                          {"coarse_group", a.coarse_group},
+                          {"float_local", a.float_local},
+                          {"float_group", a.float_group},
+                          {"coop5_to_fixed", a.coop5_to_fixed},
+                          {"coop_horizon_needed", a.coop_horizon_needed},
+                          {"grad_fd_error", a.grad_fd_error},
+                          {"b_at_fixed_point", a.b_at_fixed_point},
+                          {"grad_fd_at_fixed_point", a.grad_fd_at_fixed_point}};
+      for (const auto& n : a.nlopt) {
+        s["nlopt"][n.name] = {{"xtol", n.xtol},
+                              {"error", n.error},
+                              {"evaluations", n.evaluations},
+                              {"reached", n.reached}};
+      }
+      j["accuracy"][a.scenario] = s;
+    }
+    for (const Latency& l : latency) {
+      j["latency"][l.name] = {
+          {"calls", l.calls}, {"median_us", l.median_us}, {"p999_us", l.p999_us}, {"max_us", l.max_us}};
+    }
+    j["realtime"] = rt_granted;
+    std::ofstream(report) << j.dump(2) << "\n";
+  }
+
+  registerAll(scenarios, accuracy);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

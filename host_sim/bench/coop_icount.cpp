@@ -1,0 +1,70 @@
+// coop-icount SCENARIO local|group [float]: one planner call inside a noinline
+// wrapper, for `valgrind --tool=callgrind --toggle-collect=coopIcountCall`
+// (tests/bench/icount.cmake). Prints the planner's status.
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "scenarios.hpp"
+
+namespace {
+
+template <typename Scalar>
+struct Call {
+  const coop::bench::Scenario<Scalar>* s;
+  coop::Params<Scalar> params;
+  coop::PlannerWorkspace<Scalar> ws;
+  coop::LocalResult<Scalar> local;
+  coop::GroupResult<Scalar> group;
+  bool is_group = false;
+};
+
+template <typename Scalar>
+__attribute__((noinline)) coop::Status run(Call<Scalar>& c) {
+  if (c.is_group) {
+    return coop::groupOptim(c.s->robot, c.params, c.ws, c.s->q_now, c.s->w_T_goal, c.s->obstacles,
+                            c.group);
+  }
+  return coop::localOptim(c.s->robot, c.params, c.ws, c.s->q_now, c.s->w_T_goal, c.s->obstacles,
+                          c.local);
+}
+
+}  // namespace
+
+// The one function callgrind counts (C linkage: an unmangled name).
+extern "C" __attribute__((noinline)) int coopIcountCall(void* call, int is_float) {
+  const coop::Status st = is_float != 0 ? run(*static_cast<Call<float>*>(call))
+                                        : run(*static_cast<Call<double>*>(call));
+  return static_cast<int>(st);
+}
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: coop-icount SCENARIO local|group [float]\n       scenarios:");
+    for (const auto& s : coop::bench::icountScenarios()) std::fprintf(stderr, " %s", s.name.c_str());
+    std::fprintf(stderr, "\n");
+    return 2;
+  }
+  const bool group = std::strcmp(argv[2], "group") == 0;
+  const bool is_float = argc > 3 && std::strcmp(argv[3], "float") == 0;
+  for (const auto& s : coop::bench::icountScenarios()) {
+    if (s.name != argv[1]) continue;
+    int st = 0;
+    if (is_float) {
+      const coop::bench::Scenario<float> sf = coop::bench::castScenario<float>(s);
+      static Call<float> c;
+      c.s = &sf;
+      c.is_group = group;
+      st = coopIcountCall(&c, 1);
+    } else {
+      static Call<double> c;
+      c.s = &s;
+      c.is_group = group;
+      st = coopIcountCall(&c, 0);
+    }
+    std::printf("%s %s: status %d\n", argv[1], argv[2], st);
+    return st == 0 ? 0 : 1;
+  }
+  std::fprintf(stderr, "unknown scenario %s\n", argv[1]);
+  return 2;
+}

@@ -1,0 +1,19 @@
+# Benchmark smoke run and the constant-instruction-count check (host only).
+if(CMAKE_CROSSCOMPILING OR NOT TARGET coop-bench)
+  return()
+endif()
+# A few iterations of every benchmark; coop-bench exits with 1 when a peer's
+# result does not match coop's, when the potential's gradient check fails, or
+# a benchmark reports an error.
+add_test(NAME bench_smoke
+         COMMAND coop-bench --calls=20 --worst-case=200 --benchmark_min_time=0.0001
+                 --benchmark_filter=. --report=${CMAKE_CURRENT_BINARY_DIR}/smoke_report.json)
+set_tests_properties(bench_smoke PROPERTIES TIMEOUT 300)
+# valgrind cannot run sanitizer builds; the count is a property of the Release build.
+if(COOP_SANITIZE)
+  return()
+endif()
+add_test(NAME planner_instruction_count
+         COMMAND ${CMAKE_COMMAND} -DICOUNT=$<TARGET_FILE:coop-icount>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/icount -P ${CMAKE_CURRENT_SOURCE_DIR}/icount.cmake)
+set_tests_properties(planner_instruction_count PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SKIPPED:")

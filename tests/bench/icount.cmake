@@ -1,0 +1,53 @@
+# Counts the instructions of one LocalOptim and one GroupOptim call with
+# callgrind (--toggle-collect on the noinline coopIcountCall) on very
+# different inputs, and fails if the counts of one planner differ by 1% or more:
+# the planner's fixed-horizon loop must run the same work for every input.
+# Usage: cmake -DICOUNT=<coop-icount> -DWORK=<dir> -P icount.cmake
+find_program(VALGRIND valgrind)
+if(NOT VALGRIND)
+  message("SKIPPED: valgrind is not installed (scripts/install-deps.sh bench installs it)")
+  return()
+endif()
+set(scenarios paper paper_obstacles obstacles_everywhere near_limits near_singularity)
+file(MAKE_DIRECTORY ${WORK})
+set(failed FALSE)
+foreach(kind local group)
+  foreach(scalar double float)
+    set(counts "")
+    foreach(s IN LISTS scenarios)
+      set(out ${WORK}/callgrind.${kind}.${scalar}.${s})
+      execute_process(
+        COMMAND ${VALGRIND} --tool=callgrind --callgrind-out-file=${out}
+                --toggle-collect=coopIcountCall ${ICOUNT} ${s} ${kind} ${scalar}
+        RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+      if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "callgrind on ${s} ${kind} ${scalar} failed (${rc}):\n${err}")
+      endif()
+      file(STRINGS ${out} totals REGEX "^(summary|totals):")
+      list(GET totals 0 line)
+      string(REGEX MATCH "[0-9]+" ir "${line}")
+      list(APPEND counts ${ir})
+      message("${kind} ${scalar} ${s}: ${ir} instructions")
+    endforeach()
+    set(lo "")
+    set(hi 0)
+    foreach(c IN LISTS counts)
+      if(lo STREQUAL "" OR c LESS lo)
+        set(lo ${c})
+      endif()
+      if(c GREATER hi)
+        set(hi ${c})
+      endif()
+    endforeach()
+    # Spread in basis points (1% = 100), integer arithmetic.
+    math(EXPR spread "(${hi} - ${lo}) * 10000 / ${lo}")
+    message("${kind} ${scalar}: min ${lo}, max ${hi}, spread ${spread} / 10000")
+    if(spread GREATER_EQUAL 100)
+      set(failed TRUE)
+      message("${kind} ${scalar}: the counts differ by 1% or more")
+    endif()
+  endforeach()
+endforeach()
+if(failed)
+  message(FATAL_ERROR "instruction counts depend on the input")
+endif()
