@@ -168,8 +168,9 @@ void printAccuracy(const Accuracy& a) {
   std::printf("  float vs double: local %.2e rad, group %.2e rad\n", a.float_local, a.float_group);
   std::printf("  potential: |grad_fd P + b| rel %.2e, |b(q*)| %.2e, |grad_fd P(q*)| %.2e\n",
               a.grad_fd_error, a.b_at_fixed_point, a.grad_fd_at_fixed_point);
-  std::printf("  coop 5 s (smooth law) to the 50 s fixed point: %.2e rad; within 1e-4 after %.0f s\n",
-              a.coop5_to_fixed, a.coop_horizon_needed);
+  std::printf(
+      "  coop 5 s (smooth law) to the 50 s fixed point: %.2e rad; within 1e-4 after %.0f s\n",
+      a.coop5_to_fixed, a.coop_horizon_needed);
   for (const auto& n : a.nlopt) {
     std::printf("  NLopt %-9s xtol_abs %.0e: %.2e rad from the fixed point, %d evaluations%s\n",
                 n.name.c_str(), n.xtol, n.error, n.evaluations, n.reached ? "" : " (NOT reached)");
@@ -280,9 +281,9 @@ std::vector<Scenario<double>> randomInputs(std::size_t count, std::uint32_t seed
     forwardKinematics(kin, s.q_now);
     s.w_T_goal = s.robot.w_T_b * objectPose(kin, s.robot.ee_T_obj);
     s.w_T_goal.p += 0.1 * Vec3<double>(unit(rng), unit(rng), unit(rng)) / std::sqrt(3.0);
-    s.w_T_goal.R = expSO3(Vec3<double>(0.3 * Vec3<double>(unit(rng), unit(rng), unit(rng)) /
-                                       std::sqrt(3.0))) *
-                   s.w_T_goal.R;
+    s.w_T_goal.R =
+        expSO3(Vec3<double>(0.3 * Vec3<double>(unit(rng), unit(rng), unit(rng)) / std::sqrt(3.0))) *
+        s.w_T_goal.R;
     const int count_obs = obstacles(rng);
     for (int o = 0; o < count_obs; ++o) {
       const Vec3<double> p =
@@ -314,7 +315,8 @@ std::vector<Latency> latencyRuns(const std::vector<Scenario<double>>& scenarios,
   }
   if (worst_calls > 0) {
     // Inputs generated beforehand (one RNG stream), the calls alternate local/group.
-    const std::vector<Scenario<double>> inputs = randomInputs(std::min<std::size_t>(worst_calls, 4096), 7);
+    const std::vector<Scenario<double>> inputs =
+        randomInputs(std::min<std::size_t>(worst_calls, 4096), 7);
     std::size_t failures = 0;
     out.push_back(measure("random_inputs/local", worst_calls / 2, [&](std::size_t i) {
       const Scenario<double>& s = inputs[i % inputs.size()];
@@ -380,8 +382,8 @@ int main(int argc, char** argv) {
   if (realtime) {
     sched_param sp{};
     sp.sched_priority = 10;
-    rt_granted = mlockall(MCL_CURRENT | MCL_FUTURE) == 0 &&
-                 sched_setscheduler(0, SCHED_FIFO, &sp) == 0;
+    rt_granted =
+        mlockall(MCL_CURRENT | MCL_FUTURE) == 0 && sched_setscheduler(0, SCHED_FIFO, &sp) == 0;
     std::printf("realtime (mlockall + SCHED_FIFO): %s\n", rt_granted ? "granted" : "not permitted");
   }
   const std::vector<Latency> latency = latencyRuns(scenarios, calls, worst_calls);
@@ -417,8 +419,10 @@ int main(int argc, char** argv) {
       j["accuracy"][a.scenario] = s;
     }
     for (const Latency& l : latency) {
-      j["latency"][l.name] = {
-          {"calls", l.calls}, {"median_us", l.median_us}, {"p999_us", l.p999_us}, {"max_us", l.max_us}};
+      j["latency"][l.name] = {{"calls", l.calls},
+                              {"median_us", l.median_us},
+                              {"p999_us", l.p999_us},
+                              {"max_us", l.max_us}};
     }
     j["realtime"] = rt_granted;
     std::ofstream(report) << j.dump(2) << "\n";

@@ -41,7 +41,8 @@ extern "C" __attribute__((noinline)) int coopIcountCall(void* call, int is_float
 int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr, "usage: coop-icount SCENARIO local|group [float]\n       scenarios:");
-    for (const auto& s : coop::bench::icountScenarios()) std::fprintf(stderr, " %s", s.name.c_str());
+    for (const auto& s : coop::bench::icountScenarios())
+      std::fprintf(stderr, " %s", s.name.c_str());
     std::fprintf(stderr, "\n");
     return 2;
   }

@@ -83,8 +83,7 @@ void KdlPlanner::evaluate(const Eigen::VectorXd& q, bool with_transport, Terms& 
     t.b += t.J.transpose() * p.W1 * t.xdot;
   }
   // Obstacle terms: every (POI, obstacle) pair with W2 = s W_obs, v = K_obs d.
-  const int segments[] = {-1, test::kKdlTcpSegment, test::kKdlWristSegment,
-                          test::kKdlElbowSegment};
+  const int segments[] = {-1, test::kKdlTcpSegment, test::kKdlWristSegment, test::kKdlElbowSegment};
   for (int j = with_transport ? 0 : 1; j < 4; ++j) {
     Eigen::MatrixXd Jv;
     Eigen::Vector3d x;

@@ -65,8 +65,7 @@ double potential(const PotentialProblem& problem, const JointVector<double>& q,
     for (const Obstacle<double>& o : problem.b_obstacles) {
       const Vec3<double> d = x - o.closestPoint(x);
       const double X = (p.r_obs - d.norm()) / p.obstacle_band;
-      value += k_o * p.obstacle_band *
-               (p.r_obs * integralH1(X) - p.obstacle_band * integralH2(X));
+      value += k_o * p.obstacle_band * (p.r_obs * integralH1(X) - p.obstacle_band * integralH2(X));
       if (grad != nullptr) b += k_o * smoothstep(X) * (Jv.transpose() * d);
     }
   }
