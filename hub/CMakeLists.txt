@@ -1,4 +1,18 @@
 # The negotiation hub (Linux, Pi-class boards).
+add_library(coop_hub STATIC
+  src/config.cpp
+  src/hub_core.cpp
+  src/udp_hub.cpp)
+add_library(coop::hub ALIAS coop_hub)
+target_include_directories(coop_hub PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(coop_hub PUBLIC coop::firmware coop::linux PRIVATE coop::settings)
+
+add_executable(coop-hub src/coop_hub_main.cpp)
+target_link_libraries(coop-hub PRIVATE coop::hub coop::settings)
+
+add_executable(coop-keygen src/coop_keygen_main.cpp)
+target_link_libraries(coop-keygen PRIVATE coop::linux coop::settings)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/laser/CMakeLists.txt)
   add_subdirectory(laser)
 endif()

@@ -1,0 +1,197 @@
+#include "coop/hub/udp_hub.hpp"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <vector>
+
+#include "coop/hub/hub_error.hpp"
+#include "coop/linux/key_file.hpp"
+#include "coop/linux/sodium_authenticator.hpp"
+
+namespace coop::hub {
+
+std::int64_t monotonicNs() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+struct UdpHub::Impl {
+  explicit Impl(const linux_target::Key& key) : auth(key) {}
+  linux_target::SodiumAuthenticator auth;
+};
+
+namespace {
+
+std::string errnoText(const std::string& what) { return what + ": " + std::strerror(errno); }
+
+void writeRoundLine(std::FILE* f, const wire::Agreement& a) {
+  std::fprintf(f, "%llu,%u,%u,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,",
+               static_cast<unsigned long long>(a.hub_session), a.round, a.flags,
+               static_cast<double>(a.w_T_obj_d.p[0]), static_cast<double>(a.w_T_obj_d.p[1]),
+               static_cast<double>(a.w_T_obj_d.p[2]), static_cast<double>(a.w_T_obj_d.q[0]),
+               static_cast<double>(a.w_T_obj_d.q[1]), static_cast<double>(a.w_T_obj_d.q[2]),
+               static_cast<double>(a.w_T_obj_d.q[3]));
+  for (std::size_t i = 0; i < a.entry_count; ++i)
+    std::fprintf(f, "%s%u:%u:%u:%u", i == 0 ? "" : ";", a.entries[i].robot_id,
+                 a.entries[i].robot_session, a.entries[i].cycle, a.entries[i].flags);
+  std::fputc('\n', f);
+}
+
+}  // namespace
+
+UdpHub::UdpHub(const HubConfig& config, Log log) : config_(config), log_(std::move(log)) {
+  linux_target::Key key{};
+  const linux_target::KeyFileError kerr = linux_target::loadKeyFile(config_.key_file.c_str(), key);
+  if (kerr != linux_target::KeyFileError::kOk)
+    throw HubError("refusing to start: key file '" + config_.key_file +
+                   "': " + linux_target::describe(kerr));
+  impl_ = std::make_unique<Impl>(key);
+  key.fill(0);
+
+  in_addr addr{};
+  if (::inet_pton(AF_INET, config_.listen_address.c_str(), &addr) != 1)
+    throw HubError("listen_address '" + config_.listen_address + "' is not an IPv4 address");
+  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
+  if (fd_ < 0) throw HubError(errnoText("socket"));
+  const int one = 1;
+  (void)::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+  sockaddr_in sa{};
+  sa.sin_family = AF_INET;
+  sa.sin_addr = addr;
+  sa.sin_port = htons(config_.listen_port);
+  if (::bind(fd_, reinterpret_cast<sockaddr*>(&sa), sizeof sa) != 0) {
+    const std::string msg =
+        errnoText("bind " + config_.listen_address + ":" + std::to_string(config_.listen_port));
+    ::close(fd_);
+    throw HubError(msg);
+  }
+  socklen_t len = sizeof sa;
+  ::getsockname(fd_, reinterpret_cast<sockaddr*>(&sa), &len);
+  port_ = ntohs(sa.sin_port);
+
+  if (!config_.round_log.empty()) {
+    round_log_ = std::fopen(config_.round_log.c_str(), "w");
+    if (round_log_ == nullptr) throw HubError(errnoText("round_log " + config_.round_log));
+  }
+  HubCore::RoundLog rl;
+  if (round_log_ != nullptr)
+    rl = [f = round_log_](const wire::Agreement& a) { writeRoundLine(f, a); };
+  const std::uint64_t session = linux_target::randomSessionId();
+  core_ = std::make_unique<HubCore>(config_, impl_->auth, session, log_, rl);
+
+  if (!config_.port_file.empty()) {
+    // Written last and renamed into place, so a reader never sees a partial file.
+    const std::string tmp = config_.port_file + ".tmp";
+    {
+      std::ofstream pf(tmp);
+      pf << port_ << "\n";
+      if (!pf) throw HubError("cannot write port_file " + tmp);
+    }
+    if (std::rename(tmp.c_str(), config_.port_file.c_str()) != 0)
+      throw HubError(errnoText("rename port_file"));
+  }
+  std::string ids;
+  for (std::uint8_t id : config_.robots) ids += (ids.empty() ? "" : ",") + std::to_string(id);
+  log_("coop-hub session=" + std::to_string(session) + " listening on " + config_.listen_address +
+       ":" + std::to_string(port_) + " robots=" + ids +
+       " robot_timeout_ms=" + std::to_string(config_.robot_timeout_ns / 1000000));
+}
+
+UdpHub::~UdpHub() {
+  if (fd_ >= 0) ::close(fd_);
+  if (round_log_ != nullptr) std::fclose(round_log_);
+}
+
+void UdpHub::run(const std::atomic<bool>& stop) {
+  constexpr unsigned kBatch = 16;
+  std::array<std::array<std::uint8_t, wire::kMaxDatagramBytes>, kBatch> bufs{};
+  std::array<sockaddr_in, kBatch> from{};
+  std::array<iovec, kBatch> iov{};
+  std::array<mmsghdr, kBatch> msgs{};
+  std::vector<Outgoing> out;
+  out.reserve(64);
+  std::vector<mmsghdr> smsgs;
+  std::vector<iovec> siov;
+  std::vector<sockaddr_in> sto;
+
+  const auto stats_period = static_cast<std::int64_t>(config_.stats_interval_s * 1e9);
+  std::int64_t next_stats = monotonicNs() + stats_period;
+
+  auto flush = [&]() {
+    if (out.empty()) return;
+    smsgs.assign(out.size(), mmsghdr{});
+    siov.assign(out.size(), iovec{});
+    sto.assign(out.size(), sockaddr_in{});
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      sto[i].sin_family = AF_INET;
+      sto[i].sin_addr.s_addr = htonl(out[i].to.address);
+      sto[i].sin_port = htons(out[i].to.port);
+      siov[i].iov_base = out[i].bytes.data();
+      siov[i].iov_len = out[i].bytes.size();
+      smsgs[i].msg_hdr.msg_name = &sto[i];
+      smsgs[i].msg_hdr.msg_namelen = sizeof(sockaddr_in);
+      smsgs[i].msg_hdr.msg_iov = &siov[i];
+      smsgs[i].msg_hdr.msg_iovlen = 1;
+    }
+    std::size_t done = 0;
+    while (done < out.size()) {
+      const int n =
+          ::sendmmsg(fd_, smsgs.data() + done, static_cast<unsigned>(out.size() - done), 0);
+      if (n <= 0) {
+        if (errno == EINTR) continue;
+        break;  // a full socket buffer drops the rest, as the network would
+      }
+      done += static_cast<std::size_t>(n);
+    }
+    out.clear();
+  };
+
+  while (!stop.load(std::memory_order_relaxed)) {
+    pollfd pfd{fd_, POLLIN, 0};
+    (void)::poll(&pfd, 1, 1);  // 1 ms: the timeout resolution
+    for (;;) {
+      for (unsigned i = 0; i < kBatch; ++i) {
+        iov[i].iov_base = bufs[i].data();
+        iov[i].iov_len = bufs[i].size();
+        msgs[i] = mmsghdr{};
+        msgs[i].msg_hdr.msg_name = &from[i];
+        msgs[i].msg_hdr.msg_namelen = sizeof(sockaddr_in);
+        msgs[i].msg_hdr.msg_iov = &iov[i];
+        msgs[i].msg_hdr.msg_iovlen = 1;
+      }
+      const int n = ::recvmmsg(fd_, msgs.data(), kBatch, MSG_DONTWAIT, nullptr);
+      if (n <= 0) break;
+      const std::int64_t now = monotonicNs();
+      for (int i = 0; i < n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        Endpoint ep{ntohl(from[k].sin_addr.s_addr), ntohs(from[k].sin_port)};
+        // A datagram longer than the buffer arrives cut (MSG_TRUNC): its size check fails.
+        core_->onDatagram(bufs[k].data(), msgs[k].msg_len, ep, now, out);
+      }
+      flush();
+      if (static_cast<unsigned>(n) < kBatch) break;
+    }
+    const std::int64_t now = monotonicNs();
+    core_->tick(now, out);
+    flush();
+    if (stats_period > 0 && now >= next_stats) {
+      log_(core_->statsLine());
+      core_->rearmDropLog();
+      next_stats = now + stats_period;
+    }
+    if (round_log_ != nullptr) std::fflush(round_log_);
+  }
+  log_("final " + core_->statsLine());
+}
+
+}  // namespace coop::hub
