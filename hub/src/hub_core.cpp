@@ -75,8 +75,20 @@ bool HubCore::needsJoinReply(const wire::Proposal& p) const {
          round_ - p.round_seen > config_.max_round_lag;
 }
 
+void HubCore::startClock(std::int64_t now_ns) {
+  if (started_) return;
+  // Every robot gets one timeout from the hub's start to show up; until then
+  // rounds wait for it as for any live robot.
+  started_ = true;
+  for (Robot& r : robots_) {
+    r.live = true;
+    r.last_heard_ns = now_ns;
+  }
+}
+
 void HubCore::onDatagram(const std::uint8_t* data, std::size_t size, const Endpoint& from,
                          std::int64_t now_ns, std::vector<Outgoing>& out) {
+  startClock(now_ns);
   wire::Proposal p;
   wire::DropReason reason = wire::decodeProposal(data, size, *auth_, p);
   Robot* robot = nullptr;
@@ -125,6 +137,7 @@ void HubCore::onDatagram(const std::uint8_t* data, std::size_t size, const Endpo
 }
 
 void HubCore::tick(std::int64_t now_ns, std::vector<Outgoing>& out) {
+  startClock(now_ns);
   bool changed = false;
   for (Robot& r : robots_) {
     if (r.live && now_ns - r.last_heard_ns > config_.robot_timeout_ns) {
@@ -132,8 +145,8 @@ void HubCore::tick(std::int64_t now_ns, std::vector<Outgoing>& out) {
       r.has_new = false;
       ++stats_.timeouts;
       changed = true;
-      event("robot " + std::to_string(r.id) + " silent for more than " +
-            std::to_string(config_.robot_timeout_ns / 1000000) +
+      event("robot " + std::to_string(r.id) + (r.bound ? " silent" : " not seen") +
+            " for more than " + std::to_string(config_.robot_timeout_ns / 1000000) +
             " ms: fault, holding the last agreed pose");
     }
   }
@@ -193,7 +206,7 @@ void HubCore::tryCompleteRound(std::int64_t /*now_ns*/, std::vector<Outgoing>& o
   else
     ++stats_.rounds_holding;
   for (Robot& r : robots_) {
-    if (r.live) send(a, r.address, out);
+    if (r.live && r.bound) send(a, r.address, out);
     r.has_new = false;
   }
 }

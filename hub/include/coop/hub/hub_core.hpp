@@ -95,6 +95,7 @@ class HubCore {
   void send(const wire::Agreement& a, const Endpoint& to, std::vector<Outgoing>& out);
   Robot* find(std::uint8_t id);
   void event(const std::string& line) const;
+  void startClock(std::int64_t now_ns);
 
   HubConfig config_;
   const wire::Authenticator* auth_;
@@ -103,6 +104,7 @@ class HubCore {
   RoundLog round_log_;
   std::vector<Robot> robots_;
   std::uint32_t round_ = 0;
+  bool started_ = false;
   bool has_pose_ = false;
   wire::WirePose pose_;
   bool faulted_ = false;
