@@ -1,0 +1,1 @@
+coop_add_test(robot_node_test robot_node_test.cpp LIBS coop::hub coop::linux)
