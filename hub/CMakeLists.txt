@@ -16,3 +16,10 @@ target_link_libraries(coop-keygen PRIVATE coop::linux coop::settings)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/laser/CMakeLists.txt)
   add_subdirectory(laser)
 endif()
+
+# Tools: the round latency / CPU benchmark (spawns coop-hub).
+add_library(coop_hub_tools INTERFACE)
+target_include_directories(coop_hub_tools INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+add_executable(coop-hub-bench tools/coop_hub_bench.cpp)
+target_link_libraries(coop-hub-bench PRIVATE coop::hub coop_hub_tools coop::settings)
+add_dependencies(coop-hub-bench coop-hub)

@@ -1,5 +1,7 @@
 #include "coop/hub/hub_core.hpp"
 
+#include <algorithm>
+#include <climits>
 #include <cstdio>
 #include <sstream>
 
@@ -136,6 +138,13 @@ void HubCore::onDatagram(const std::uint8_t* data, std::size_t size, const Endpo
   tryCompleteRound(now_ns, out);
 }
 
+std::int64_t HubCore::nextDeadlineNs() const {
+  std::int64_t next = INT64_MAX;
+  for (const Robot& r : robots_)
+    if (r.live) next = std::min(next, r.last_heard_ns + config_.robot_timeout_ns + 1);
+  return next;
+}
+
 void HubCore::tick(std::int64_t now_ns, std::vector<Outgoing>& out) {
   startClock(now_ns);
   bool changed = false;
@@ -205,8 +214,19 @@ void HubCore::tryCompleteRound(std::int64_t /*now_ns*/, std::vector<Outgoing>& o
     ++stats_.rounds_ok;
   else
     ++stats_.rounds_holding;
+  // Encoded and tagged once; every robot gets the same bytes.
+  const std::size_t first = out.size();
+  bool encoded = false;
   for (Robot& r : robots_) {
-    if (r.live && r.bound) send(a, r.address, out);
+    if (r.live && r.bound) {
+      if (!encoded) {
+        send(a, r.address, out);
+        encoded = out.size() > first;
+      } else {
+        out.push_back(out[first]);
+        out.back().to = r.address;
+      }
+    }
     r.has_new = false;
   }
 }

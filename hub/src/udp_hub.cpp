@@ -7,6 +7,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstring>
@@ -31,6 +32,9 @@ struct UdpHub::Impl {
 };
 
 namespace {
+
+/// Longest sleep of the receive loop: the resolution of robot timeouts [ns].
+constexpr std::int64_t kWakeNs = 5000000;
 
 std::string errnoText(const std::string& what) { return what + ": " + std::strerror(errno); }
 
@@ -61,8 +65,10 @@ UdpHub::UdpHub(const HubConfig& config, Log log) : config_(config), log_(std::mo
   in_addr addr{};
   if (::inet_pton(AF_INET, config_.listen_address.c_str(), &addr) != 1)
     throw HubError("listen_address '" + config_.listen_address + "' is not an IPv4 address");
-  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
+  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   if (fd_ < 0) throw HubError(errnoText("socket"));
+  const timeval wake{0, static_cast<suseconds_t>(kWakeNs / 1000)};
+  (void)::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &wake, sizeof wake);
   const int one = 1;
   (void)::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
   sockaddr_in sa{};
@@ -126,6 +132,7 @@ void UdpHub::run(const std::atomic<bool>& stop) {
 
   const auto stats_period = static_cast<std::int64_t>(config_.stats_interval_s * 1e9);
   std::int64_t next_stats = monotonicNs() + stats_period;
+  std::int64_t next_flush = 0;
 
   auto flush = [&]() {
     if (out.empty()) return;
@@ -145,8 +152,8 @@ void UdpHub::run(const std::atomic<bool>& stop) {
     }
     std::size_t done = 0;
     while (done < out.size()) {
-      const int n =
-          ::sendmmsg(fd_, smsgs.data() + done, static_cast<unsigned>(out.size() - done), 0);
+      const int n = ::sendmmsg(fd_, smsgs.data() + done, static_cast<unsigned>(out.size() - done),
+                               MSG_DONTWAIT);
       if (n <= 0) {
         if (errno == EINTR) continue;
         break;  // a full socket buffer drops the rest, as the network would
@@ -157,8 +164,9 @@ void UdpHub::run(const std::atomic<bool>& stop) {
   };
 
   while (!stop.load(std::memory_order_relaxed)) {
-    pollfd pfd{fd_, POLLIN, 0};
-    (void)::poll(&pfd, 1, 1);  // 1 ms: the timeout resolution
+    // One blocking recvmmsg per wake-up (MSG_WAITFORONE: then whatever else is
+    // queued). SO_RCVTIMEO bounds the wait, so timeouts and the stop flag are
+    // seen within kWakeNs even when no robot talks.
     for (;;) {
       for (unsigned i = 0; i < kBatch; ++i) {
         iov[i].iov_base = bufs[i].data();
@@ -169,7 +177,7 @@ void UdpHub::run(const std::atomic<bool>& stop) {
         msgs[i].msg_hdr.msg_iov = &iov[i];
         msgs[i].msg_hdr.msg_iovlen = 1;
       }
-      const int n = ::recvmmsg(fd_, msgs.data(), kBatch, MSG_DONTWAIT, nullptr);
+      const int n = ::recvmmsg(fd_, msgs.data(), kBatch, MSG_WAITFORONE, nullptr);
       if (n <= 0) break;
       const std::int64_t now = monotonicNs();
       for (int i = 0; i < n; ++i) {
@@ -189,8 +197,12 @@ void UdpHub::run(const std::atomic<bool>& stop) {
       core_->rearmDropLog();
       next_stats = now + stats_period;
     }
-    if (round_log_ != nullptr) std::fflush(round_log_);
+    if (round_log_ != nullptr && now >= next_flush) {
+      std::fflush(round_log_);
+      next_flush = now + 20000000LL;
+    }
   }
+  if (round_log_ != nullptr) std::fflush(round_log_);
   log_("final " + core_->statsLine());
 }
 

@@ -54,9 +54,11 @@ class HubCore {
   void onDatagram(const std::uint8_t* data, std::size_t size, const Endpoint& from,
                   std::int64_t now_ns, std::vector<Outgoing>& out);
 
-  /// Timeouts: call at least every few milliseconds. May complete a round
+  /// Timeouts: call at nextDeadlineNs() at the latest. May complete a round
   /// (the remaining live robots no longer wait for the silent one).
   void tick(std::int64_t now_ns, std::vector<Outgoing>& out);
+  /// When tick() next has work to do (a live robot's timeout) [ns]; INT64_MAX if never.
+  std::int64_t nextDeadlineNs() const;
 
   /// The obstacle list sent with every agreement from now on (the laser, or the
   /// configuration), and whether it is stale. At most kMaxObstacles are sent;

@@ -26,6 +26,8 @@ class UdpTransport final : public node::Transport {
   bool isOpen() const { return fd_ >= 0; }
   /// The local (ephemeral) port, 0 when not open.
   std::uint16_t localPort() const;
+  /// The socket, for callers that wait on several transports at once (poll).
+  int fd() const { return fd_; }
 
   Status send(const std::uint8_t* data, std::size_t size) override;
   std::size_t receive(std::uint8_t* buf, std::size_t capacity, std::int64_t timeout_ns) override;
