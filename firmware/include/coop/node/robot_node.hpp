@@ -84,6 +84,8 @@ struct CycleReport {
   std::uint64_t hub_session = 0;  ///< of the agreement that gave the pose
   std::uint32_t round = 0;        ///<   and its round
   std::uint8_t hub_flags = 0;     ///<   and its flags
+  std::int64_t agreed_ns = 0;     ///< clock time this cycle's agreement was applied (kAgreed)
+  std::int64_t sent_ns = 0;       ///< clock time the proposal was sent (runCycle)
 };
 
 template <typename Planner>
@@ -167,9 +169,10 @@ class RobotNode {
     if (!has_pose_) {
       report.mode = CycleMode::kWaiting;
     } else {
-      if (pose_fresh_this_cycle_)
+      if (pose_fresh_this_cycle_) {
         report.mode = CycleMode::kAgreed;
-      else if (now_ns - last_pose_ns_ <= config_.hold_timeout_ns)
+        report.agreed_ns = last_pose_ns_;
+      } else if (now_ns - last_pose_ns_ <= config_.hold_timeout_ns)
         report.mode = CycleMode::kLate;
       else
         report.mode = CycleMode::kHolding;
@@ -197,7 +200,8 @@ class RobotNode {
     std::size_t n = 0;
     CycleReport<Scalar> report = beginCycle(q_now, w_T_goal, buf_.data(), buf_.size(), n);
     if (n > 0) report.proposal_sent = transport.send(buf_.data(), n) == Status::kOk;
-    const std::int64_t deadline = clock.nowNs() + config_.agreement_deadline_ns;
+    report.sent_ns = clock.nowNs();
+    const std::int64_t deadline = report.sent_ns + config_.agreement_deadline_ns;
     // Drain what is queued even when no proposal went out (stale datagrams are counted).
     for (;;) {
       const std::int64_t left = deadline - clock.nowNs();

@@ -1,0 +1,70 @@
+#pragma once
+// The planners coop-robot can run. "hold" is a network test double: it
+// proposes the object pose it measures and references the measured joints,
+// so the arm never moves; the protocol tests use it where planning time would
+// only slow them down. "coop" (the default once the planner is in the tree)
+// is the paper's LocalOptim / GroupOptim.
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include "coop/kinematics/forward_kinematics.hpp"
+#include "coop/kinematics/jacobian.hpp"
+#include "coop/kinematics/points_of_interest.hpp"
+#include "coop/planner/obstacles.hpp"
+
+namespace coop::linux_target {
+
+struct RobotGeometry {
+  Transform<double> w_T_b;     ///< the base in the world
+  Transform<double> ee_T_obj;  ///< the grasp
+};
+
+/// World-frame POIs (object, gripper, wrist, elbow) at q.
+inline std::array<Vec3<double>, 4> worldPois(const RobotGeometry& g, const JointVector<double>& q) {
+  KinematicsData<double> data;
+  forwardKinematics(data, q);
+  std::array<Vec3<double>, 4> out{};
+  for (std::size_t i = 0; i < kAllPois.size(); ++i)
+    out[i] = g.w_T_b.act(poiPosition(data, g.ee_T_obj, kAllPois[i]));
+  return out;
+}
+
+struct HoldPlanner {
+  using Scalar = double;
+  using Joints = JointVector<double>;
+  RobotGeometry g;
+
+  Status propose(const Joints& q, const Transform<double>&,
+                 const ObstacleSet<double, kMaxObstacles>&, Transform<double>& w_T_obj_d0,
+                 std::array<Vec3<double>, 4>& w_poi, std::uint8_t& flags) {
+    KinematicsData<double> data;
+    forwardKinematics(data, q);
+    w_T_obj_d0 = g.w_T_b * objectPose(data, g.ee_T_obj);
+    w_poi = worldPois(g, q);
+    flags = 0;
+    return Status::kOk;
+  }
+  Status follow(const Joints& q, const Transform<double>&,
+                const ObstacleSet<double, kMaxObstacles>&, Joints& q_ref) {
+    q_ref = q;
+    return Status::kOk;
+  }
+};
+
+inline constexpr const char* kDefaultPlanner = "hold";
+#define COOP_ROBOT_PLANNER_HELP "hold (network test double: never moves)"
+
+/// Calls f(planner) with the planner named `name`; 2 for an unknown name.
+template <typename F>
+int withPlanner(const std::string& name, const RobotGeometry& g, F&& f) {
+  if (name == "hold") {
+    HoldPlanner p{g};
+    return f(p);
+  }
+  std::fprintf(stderr, "coop-robot: unknown planner '%s'\n", name.c_str());
+  return 2;
+}
+
+}  // namespace coop::linux_target
