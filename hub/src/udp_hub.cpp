@@ -88,6 +88,8 @@ UdpHub::UdpHub(const HubConfig& config, Log log) : config_(config), log_(std::mo
   if (!config_.round_log.empty()) {
     round_log_ = std::fopen(config_.round_log.c_str(), "w");
     if (round_log_ == nullptr) throw HubError(errnoText("round_log " + config_.round_log));
+    // Line-buffered: a hub killed with SIGKILL leaves every round it sent in the log.
+    std::setvbuf(round_log_, nullptr, _IOLBF, 1 << 16);
   }
   HubCore::RoundLog rl;
   if (round_log_ != nullptr)

@@ -5,3 +5,8 @@ coop_add_test(hub_config_test config_test.cpp LIBS coop::hub)
 coop_add_test(hub_loopback_test loopback_test.cpp LIBS coop::hub coop_hub_tools)
 target_compile_definitions(hub_loopback_test PRIVATE COOP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(hub_loopback_test coop-hub coop-robot)
+
+# The benchmark program runs in ctest too (briefly; its figures are not asserted,
+# only that rounds complete and every robot applies the same agreement).
+add_test(NAME coop_hub_bench_smoke
+         COMMAND coop-hub-bench --robots 2 --robots 8 --rate 500 --seconds 0.5)

@@ -39,6 +39,8 @@ struct Options {
   double hold_ms = 50.0;
   std::string log_file;
   std::string planner = coop::linux_target::kDefaultPlanner;
+  int team_count = 0;                 // --team: the paper's set-up for this many robots
+  int team_index = 0;                 //   and this robot's place in it
   double base[4] = {0, 0, 0, 0};      // w_T_b: x y z [m], yaw [rad]
   double grasp[3] = {0, 0, 0};        // ee_T_obj translation [m]
   double goal_offset[3] = {0, 0, 0};  // goal = initial object pose + offset [m]
@@ -52,6 +54,8 @@ void usage(std::FILE* f) {
       "  --period-ms P       cycle period [ms] (default 10)\n"
       "  --deadline-ms D     wait for the cycle's agreement at most D ms (default 5)\n"
       "  --hold-ms H         report holding after H ms without agreement (default 50)\n"
+      "  --team 'N I'        the paper's set-up for N robots (2: Section 5.1; more: on a\n"
+      "                      circle), this robot at index I (0-based): sets base and grasp\n"
       "  --base 'X Y Z YAW'  robot base in the world [m, rad] (default 0 0 0 0)\n"
       "  --grasp 'X Y Z'     object origin in the TCP frame [m] (default 0 0 0)\n"
       "  --goal-offset 'X Y Z'  goal = initial object pose moved by this [m]\n"
@@ -75,7 +79,19 @@ bool parseNumbers(const char* text, double* out, int n) {
 }
 
 bool parseArgs(int argc, char** argv, Options& o) {
-  enum { kCycles = 1000, kPeriod, kDeadline, kHold, kBase, kGrasp, kGoal, kQ0, kPlanner, kLog };
+  enum {
+    kCycles = 1000,
+    kPeriod,
+    kDeadline,
+    kHold,
+    kBase,
+    kGrasp,
+    kGoal,
+    kQ0,
+    kPlanner,
+    kLog,
+    kTeam
+  };
   static const option kOptions[] = {{"hub", required_argument, nullptr, 'H'},
                                     {"id", required_argument, nullptr, 'i'},
                                     {"key", required_argument, nullptr, 'k'},
@@ -87,6 +103,7 @@ bool parseArgs(int argc, char** argv, Options& o) {
                                     {"grasp", required_argument, nullptr, kGrasp},
                                     {"goal-offset", required_argument, nullptr, kGoal},
                                     {"q0", required_argument, nullptr, kQ0},
+                                    {"team", required_argument, nullptr, kTeam},
                                     {"planner", required_argument, nullptr, kPlanner},
                                     {"log", required_argument, nullptr, kLog},
                                     {"help", no_argument, nullptr, 'h'},
@@ -286,6 +303,14 @@ int main(int argc, char** argv) {
   coop::KinematicsData<double> data;
   coop::forwardKinematics(data, q0);
   coop::Transform<double> w_T_goal = g.w_T_b * coop::objectPose(data, g.ee_T_obj);
+#ifdef COOP_ROBOT_HAVE_PLANNER
+  if (o.team_count > 0) {
+    std::array<coop::RobotSetup<double>, coop::kMaxRobots> team{};
+    coop::paperTeam<double>(o.team_count, team, w_T_goal);
+    g.w_T_b = team[static_cast<std::size_t>(o.team_index)].w_T_b;
+    g.ee_T_obj = team[static_cast<std::size_t>(o.team_index)].ee_T_obj;
+  }
+#endif
   w_T_goal.p += coop::Vec3<double>(o.goal_offset[0], o.goal_offset[1], o.goal_offset[2]);
   return coop::linux_target::withPlanner(
       o.planner, g, [&](auto& planner) { return runRobot(o, planner, auth, w_T_goal, q0); });

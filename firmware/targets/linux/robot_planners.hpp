@@ -2,8 +2,8 @@
 // The planners coop-robot can run. "hold" is a network test double: it
 // proposes the object pose it measures and references the measured joints,
 // so the arm never moves; the protocol tests use it where planning time would
-// only slow them down. "coop" (the default once the planner is in the tree)
-// is the paper's LocalOptim / GroupOptim.
+// only slow them down. "coop" (the default) is the paper's LocalOptim /
+// GroupOptim with the paper's parameters.
 
 #include <array>
 #include <cstdio>
@@ -12,6 +12,10 @@
 #include "coop/kinematics/forward_kinematics.hpp"
 #include "coop/kinematics/jacobian.hpp"
 #include "coop/kinematics/points_of_interest.hpp"
+#if __has_include("coop/planner.hpp")
+#include "coop/node/planner_adapter.hpp"
+#define COOP_ROBOT_HAVE_PLANNER 1
+#endif
 #include "coop/planner/obstacles.hpp"
 
 namespace coop::linux_target {
@@ -53,8 +57,9 @@ struct HoldPlanner {
   }
 };
 
-inline constexpr const char* kDefaultPlanner = "hold";
-#define COOP_ROBOT_PLANNER_HELP "hold (network test double: never moves)"
+inline constexpr const char* kDefaultPlanner = "coop";
+#define COOP_ROBOT_PLANNER_HELP \
+  "coop (LocalOptim/GroupOptim, default) or hold (network test double: never moves)"
 
 /// Calls f(planner) with the planner named `name`; 2 for an unknown name.
 template <typename F>
@@ -63,6 +68,13 @@ int withPlanner(const std::string& name, const RobotGeometry& g, F&& f) {
     HoldPlanner p{g};
     return f(p);
   }
+#ifdef COOP_ROBOT_HAVE_PLANNER
+  if (name == "coop") {
+    // Large (workspace and results): static storage, not the stack.
+    static node::CoopPlanner<double> p(RobotSetup<double>{g.w_T_b, g.ee_T_obj}, Params<double>{});
+    return f(p);
+  }
+#endif
   std::fprintf(stderr, "coop-robot: unknown planner '%s'\n", name.c_str());
   return 2;
 }
