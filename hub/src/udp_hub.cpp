@@ -135,6 +135,8 @@ void UdpHub::run(const std::atomic<bool>& stop) {
   const auto stats_period = static_cast<std::int64_t>(config_.stats_interval_s * 1e9);
   std::int64_t next_stats = monotonicNs() + stats_period;
   std::int64_t next_flush = 0;
+  std::uint64_t wakeups = 0;    // receive calls that returned datagrams
+  std::uint64_t datagrams = 0;  // datagrams they returned
 
   auto flush = [&]() {
     if (out.empty()) return;
@@ -181,6 +183,8 @@ void UdpHub::run(const std::atomic<bool>& stop) {
       }
       const int n = ::recvmmsg(fd_, msgs.data(), kBatch, MSG_WAITFORONE, nullptr);
       if (n <= 0) break;
+      ++wakeups;
+      datagrams += static_cast<std::uint64_t>(n);
       const std::int64_t now = monotonicNs();
       for (int i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
@@ -205,7 +209,8 @@ void UdpHub::run(const std::atomic<bool>& stop) {
     }
   }
   if (round_log_ != nullptr) std::fflush(round_log_);
-  log_("final " + core_->statsLine());
+  log_("final " + core_->statsLine() + " wakeups=" + std::to_string(wakeups) +
+       " datagrams=" + std::to_string(datagrams));
 }
 
 }  // namespace coop::hub

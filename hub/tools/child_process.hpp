@@ -2,6 +2,7 @@
 // A child process for tools and tests: fork + exec, SIGTERM/SIGKILL, wait with
 // resource usage. Linux only; throws HubError on fork/exec failure.
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -23,19 +24,25 @@ class ChildProcess {
     std::vector<char*> args;
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
+    // Everything that may allocate happens before fork: the child of a
+    // multi-threaded parent may only call async-signal-safe functions.
+    const int log_fd = log_path.empty() ? -1
+                                        : ::open(log_path.c_str(),
+                                                 O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
     pid_ = ::fork();
-    if (pid_ < 0) throw HubError("fork failed");
+    if (pid_ < 0) {
+      if (log_fd >= 0) ::close(log_fd);
+      throw HubError("fork failed");
+    }
     if (pid_ == 0) {
-      if (!log_path.empty()) {
-        std::FILE* f = std::fopen(log_path.c_str(), "a");
-        if (f != nullptr) {
-          ::dup2(::fileno(f), 1);
-          ::dup2(::fileno(f), 2);
-        }
+      if (log_fd >= 0) {
+        ::dup2(log_fd, 1);
+        ::dup2(log_fd, 2);
       }
       ::execv(args[0], args.data());
       ::_exit(127);
     }
+    if (log_fd >= 0) ::close(log_fd);
   }
   ~ChildProcess() {
     if (running()) {

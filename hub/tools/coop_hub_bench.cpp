@@ -223,6 +223,11 @@ Result runOnce(const std::string& hub_path, int robots, double rate_hz, double s
     res.p99_us = lat_us[std::min(lat_us.size() - 1, lat_us.size() * 99 / 100)];
     res.max_us = lat_us.back();
   }
+  if (std::getenv("COOP_BENCH_VERBOSE") != nullptr) {
+    std::ifstream hl(dir + "/hub.log");
+    std::string line;
+    while (std::getline(hl, line)) std::fprintf(stderr, "  hub: %s\n", line.c_str());
+  }
   for (const char* f : {"/key", "/hub.conf", "/port", "/hub.log"}) ::unlink((dir + f).c_str());
   ::rmdir(dir.c_str());
   return res;
