@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 
 #include "coop/planner/agreement.hpp"
+#include "coop/planner/paper_setup.hpp"
 #include "loopback_harness.hpp"
 
 namespace coop::test {
@@ -132,7 +133,7 @@ void runCleanTeam(int robots) {
   std::vector<std::unique_ptr<RobotProcess>> procs;
   for (int i = 0; i < robots; ++i)
     procs.push_back(std::make_unique<RobotProcess>(ws, "robot" + std::to_string(i + 2), i + 2,
-                                                   hub.port(), 150, robotArgs(i)));
+                                                   hub.port(), 150, robotArgs(i, "coop", robots)));
   for (auto& p : procs) EXPECT_EQ(p->wait(20000), 0) << p->log();
   hub.stop();
   RunLogs logs;
@@ -161,6 +162,15 @@ void runCleanTeam(int robots) {
   // A robot the scheduler delays may miss a round the others applied; they never
   // apply different agreements for one round (checked above), and nearly all are shared.
   for (const auto& u : used) EXPECT_GE(common.size() * 10, u.size() * 8);
+  // The paper's planner carried the object toward the goal (initial pose + (0.05, 0, 0.05)).
+  std::array<RobotSetup<double>, kMaxRobots> setups{};
+  Transform<double> w_T_obj0;
+  paperTeam<double>(robots, setups, w_T_obj0);
+  const Vec3<double> goal = w_T_obj0.p + Vec3<double>(0.05, 0.0, 0.05);
+  const PoseText& last = logs.robots[0].rows.back().applied;
+  EXPECT_LT((Vec3<double>(last[0], last[1], last[2]) - goal).norm(),
+            0.75 * (w_T_obj0.p - goal).norm())
+      << "the team did not move the object toward the goal";
   // The last agreement is the same at every robot.
   for (const RobotLog& l : logs.robots)
     EXPECT_EQ(l.rows.back().applied, logs.robots[0].rows.back().applied);

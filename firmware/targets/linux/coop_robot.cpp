@@ -152,6 +152,13 @@ bool parseArgs(int argc, char** argv, Options& o) {
       case kPlanner:
         o.planner = optarg;
         break;
+      case kTeam: {
+        double t[2] = {0, 0};
+        ok = parseNumbers(optarg, t, 2) && t[0] >= 2 && t[0] <= 8 && t[1] >= 0 && t[1] < t[0] && ok;
+        o.team_count = static_cast<int>(t[0]);
+        o.team_index = static_cast<int>(t[1]);
+        break;
+      }
       case kLog:
         o.log_file = optarg;
         break;
@@ -303,14 +310,12 @@ int main(int argc, char** argv) {
   coop::KinematicsData<double> data;
   coop::forwardKinematics(data, q0);
   coop::Transform<double> w_T_goal = g.w_T_b * coop::objectPose(data, g.ee_T_obj);
-#ifdef COOP_ROBOT_HAVE_PLANNER
   if (o.team_count > 0) {
     std::array<coop::RobotSetup<double>, coop::kMaxRobots> team{};
     coop::paperTeam<double>(o.team_count, team, w_T_goal);
     g.w_T_b = team[static_cast<std::size_t>(o.team_index)].w_T_b;
     g.ee_T_obj = team[static_cast<std::size_t>(o.team_index)].ee_T_obj;
   }
-#endif
   w_T_goal.p += coop::Vec3<double>(o.goal_offset[0], o.goal_offset[1], o.goal_offset[2]);
   return coop::linux_target::withPlanner(
       o.planner, g, [&](auto& planner) { return runRobot(o, planner, auth, w_T_goal, q0); });

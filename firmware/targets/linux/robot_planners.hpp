@@ -12,10 +12,7 @@
 #include "coop/kinematics/forward_kinematics.hpp"
 #include "coop/kinematics/jacobian.hpp"
 #include "coop/kinematics/points_of_interest.hpp"
-#if __has_include("coop/planner.hpp")
 #include "coop/node/planner_adapter.hpp"
-#define COOP_ROBOT_HAVE_PLANNER 1
-#endif
 #include "coop/planner/obstacles.hpp"
 
 namespace coop::linux_target {
@@ -68,13 +65,11 @@ int withPlanner(const std::string& name, const RobotGeometry& g, F&& f) {
     HoldPlanner p{g};
     return f(p);
   }
-#ifdef COOP_ROBOT_HAVE_PLANNER
   if (name == "coop") {
     // Large (workspace and results): static storage, not the stack.
     static node::CoopPlanner<double> p(RobotSetup<double>{g.w_T_b, g.ee_T_obj}, Params<double>{});
     return f(p);
   }
-#endif
   std::fprintf(stderr, "coop-robot: unknown planner '%s'\n", name.c_str());
   return 2;
 }
