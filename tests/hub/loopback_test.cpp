@@ -29,6 +29,10 @@ std::vector<std::string> robotArgs(int index, const char* planner = "hold", int 
   if (team > 0) {
     a.insert(a.end(), {"--team", std::to_string(team) + " " + std::to_string(index),
                        "--goal-offset", "0.05 0 0.05"});
+#ifndef NDEBUG
+    // Sanitizer builds plan ~10x slower: a 1 s horizon keeps the run within seconds.
+    a.insert(a.end(), {"--horizon-s", "1"});
+#endif
   } else {
     a.insert(a.end(), {"--base", kBases[index % 3]});
   }
@@ -134,7 +138,7 @@ void runCleanTeam(int robots) {
   for (int i = 0; i < robots; ++i)
     procs.push_back(std::make_unique<RobotProcess>(ws, "robot" + std::to_string(i + 2), i + 2,
                                                    hub.port(), 150, robotArgs(i, "coop", robots)));
-  for (auto& p : procs) EXPECT_EQ(p->wait(20000), 0) << p->log();
+  for (auto& p : procs) EXPECT_EQ(p->wait(60000), 0) << p->log();
   hub.stop();
   RunLogs logs;
   for (int i = 0; i < robots; ++i)

@@ -39,6 +39,7 @@ struct Options {
   double hold_ms = 50.0;
   std::string log_file;
   std::string planner = coop::linux_target::kDefaultPlanner;
+  double horizon_s = 0.0;             // --horizon-s: planning horizon T_itr (0: the paper's 5 s)
   int team_count = 0;                 // --team: the paper's set-up for this many robots
   int team_index = 0;                 //   and this robot's place in it
   double base[4] = {0, 0, 0, 0};      // w_T_b: x y z [m], yaw [rad]
@@ -62,6 +63,7 @@ void usage(std::FILE* f) {
       "  --q0 'Q1 ... Q7'    initial joints [rad] (default: the ready pose)\n"
       "  --planner NAME      " COOP_ROBOT_PLANNER_HELP
       "\n"
+      "  --horizon-s T       planning horizon T_itr [s] (default: the paper's 5)\n"
       "  --log FILE          one CSV line per cycle (see coop_robot.cpp)\n",
       f);
 }
@@ -90,7 +92,8 @@ bool parseArgs(int argc, char** argv, Options& o) {
     kQ0,
     kPlanner,
     kLog,
-    kTeam
+    kTeam,
+    kHorizon
   };
   static const option kOptions[] = {{"hub", required_argument, nullptr, 'H'},
                                     {"id", required_argument, nullptr, 'i'},
@@ -104,6 +107,7 @@ bool parseArgs(int argc, char** argv, Options& o) {
                                     {"goal-offset", required_argument, nullptr, kGoal},
                                     {"q0", required_argument, nullptr, kQ0},
                                     {"team", required_argument, nullptr, kTeam},
+                                    {"horizon-s", required_argument, nullptr, kHorizon},
                                     {"planner", required_argument, nullptr, kPlanner},
                                     {"log", required_argument, nullptr, kLog},
                                     {"help", no_argument, nullptr, 'h'},
@@ -151,6 +155,9 @@ bool parseArgs(int argc, char** argv, Options& o) {
         break;
       case kPlanner:
         o.planner = optarg;
+        break;
+      case kHorizon:
+        ok = parseNumbers(optarg, &o.horizon_s, 1) && o.horizon_s > 0 && ok;
         break;
       case kTeam: {
         double t[2] = {0, 0};

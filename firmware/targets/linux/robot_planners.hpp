@@ -58,16 +58,19 @@ inline constexpr const char* kDefaultPlanner = "coop";
 #define COOP_ROBOT_PLANNER_HELP \
   "coop (LocalOptim/GroupOptim, default) or hold (network test double: never moves)"
 
-/// Calls f(planner) with the planner named `name`; 2 for an unknown name.
+/// Calls f(planner) with the planner named `name` (horizon_s > 0 replaces the
+/// paper's planning horizon T_itr); 2 for an unknown name.
 template <typename F>
-int withPlanner(const std::string& name, const RobotGeometry& g, F&& f) {
+int withPlanner(const std::string& name, const RobotGeometry& g, double horizon_s, F&& f) {
   if (name == "hold") {
     HoldPlanner p{g};
     return f(p);
   }
   if (name == "coop") {
     // Large (workspace and results): static storage, not the stack.
-    static node::CoopPlanner<double> p(RobotSetup<double>{g.w_T_b, g.ee_T_obj}, Params<double>{});
+    Params<double> params;  // the paper's defaults
+    if (horizon_s > 0) params.T_itr = horizon_s;
+    static node::CoopPlanner<double> p(RobotSetup<double>{g.w_T_b, g.ee_T_obj}, params);
     return f(p);
   }
   std::fprintf(stderr, "coop-robot: unknown planner '%s'\n", name.c_str());
