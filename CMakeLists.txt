@@ -19,18 +19,43 @@ else()
   set(COOP_BARE_METAL OFF)
 endif()
 
+# Host tools (host_sim/: MuJoCo, nlohmann-json, KDL, NLopt) and the hub
+# (libsodium) are not available for every target: the cross presets turn
+# them off. Bare-metal builds never have them.
+if(CMAKE_CROSSCOMPILING)
+  set(coop_native_default OFF)
+else()
+  set(coop_native_default ON)
+endif()
+option(COOP_BUILD_HOST_TOOLS "Build host_sim/ (simulation, JSON tools, benchmarks)" ${coop_native_default})
+option(COOP_BUILD_HUB "Build the negotiation hub (needs libsodium for the target)" ${coop_native_default})
+if(COOP_BARE_METAL)
+  set(COOP_BUILD_HOST_TOOLS OFF CACHE BOOL "" FORCE)
+  set(COOP_BUILD_HUB OFF CACHE BOOL "" FORCE)
+endif()
+
 include(cmake/CoopWarnings.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+if(COOP_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(kinematics)
 add_subdirectory(firmware)
-if(NOT COOP_BARE_METAL)
+add_subdirectory(firmware/targets)
+if(COOP_BUILD_HUB)
   add_subdirectory(hub)
+endif()
+if(COOP_BUILD_HOST_TOOLS)
   add_subdirectory(host_sim)
 endif()
 
 if(COOP_BUILD_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
+  # No GoogleTest on bare metal: the test images of firmware/targets/cortex-m
+  # register their own ctest tests there (run under qemu-system-arm).
+  if(NOT COOP_BARE_METAL)
+    add_subdirectory(tests)
+  endif()
 endif()

@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 presets=("$@")
-[ ${#presets[@]} -gt 0 ] || presets=(host host-debug)
+[ ${#presets[@]} -gt 0 ] || presets=(host host-debug aarch64 armhf cortex-m7 cortex-m4f)
 scripts/install-deps.sh
 for p in "${presets[@]}"; do
   echo "=== preset $p ==="

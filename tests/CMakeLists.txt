@@ -4,8 +4,11 @@ if(CMAKE_CROSSCOMPILING)
   set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
   set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
   add_subdirectory(/usr/src/googletest ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
-  add_library(GTest::gtest ALIAS gtest)
-  add_library(GTest::gtest_main ALIAS gtest_main)
+  # Debian's GoogleTest (1.12+) defines the GTest:: aliases itself.
+  if(NOT TARGET GTest::gtest)
+    add_library(GTest::gtest ALIAS gtest)
+    add_library(GTest::gtest_main ALIAS gtest_main)
+  endif()
 else()
   find_package(GTest REQUIRED)
 endif()
@@ -23,7 +26,18 @@ function(coop_add_test name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(component kinematics planner wire node hub laser embedded bench tools)
+# Components that need the hub (libsodium) or the host tools (KDL, NLopt,
+# nlohmann-json, Google Benchmark, MuJoCo) are left out of cross builds that
+# turn those off. A test inside an always-built folder that needs a host-only
+# library guards itself with if(NOT CMAKE_CROSSCOMPILING).
+set(coop_test_components kinematics planner wire node embedded)
+if(COOP_BUILD_HUB)
+  list(APPEND coop_test_components hub laser)
+endif()
+if(COOP_BUILD_HOST_TOOLS)
+  list(APPEND coop_test_components bench tools)
+endif()
+foreach(component ${coop_test_components})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

@@ -1,0 +1,49 @@
+# Bare-metal test images for QEMU's MPS2 boards (mps2-an500: Cortex-M7,
+# mps2-an386: Cortex-M4F), run by ctest through CMAKE_CROSSCOMPILING_EMULATOR
+# (qemu-system-arm ... -semihosting-config enable=on,target=native -kernel).
+
+set(COOP_TARGET_SCALAR "${COOP_TARGET_SCALAR}" CACHE STRING "Scalar of the planner on this target")
+if(NOT COOP_TARGET_SCALAR)
+  message(FATAL_ERROR "COOP_TARGET_SCALAR (double|float) comes from the toolchain file")
+endif()
+
+# Startup, semihosting and console as objects, so the vector table is always linked.
+add_library(coop_cortexm_runtime OBJECT startup.cpp semihosting.cpp console.cpp)
+target_link_libraries(coop_cortexm_runtime PUBLIC coop::settings)
+target_include_directories(coop_cortexm_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+set(coop_linker_script ${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld)
+
+# coop_add_image(NAME SOURCES... [DEFINES ...]): NAME.elf linked with mps2.ld.
+function(coop_add_image name)
+  cmake_parse_arguments(arg "" "" "DEFINES" ${ARGN})
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
+  set_target_properties(${name} PROPERTIES SUFFIX ".elf")
+  target_compile_definitions(${name} PRIVATE COOP_TARGET_SCALAR=${COOP_TARGET_SCALAR}
+                                             ${arg_DEFINES})
+  target_link_libraries(${name} PRIVATE coop_cortexm_runtime coop::targets coop::settings)
+  target_link_options(${name} PRIVATE -T${coop_linker_script} --specs=nano.specs
+                      -Wl,-Map=$<TARGET_FILE:${name}>.map)
+  set_property(TARGET ${name} APPEND PROPERTY LINK_DEPENDS ${coop_linker_script})
+endfunction()
+
+coop_add_image(coop_kinematics_image kinematics_image.cpp)
+add_test(NAME cortex_m.kinematics_matches_host COMMAND coop_kinematics_image)
+set_tests_properties(cortex_m.kinematics_matches_host PROPERTIES TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "PASS")
+
+# The no-heap guard must reject an image that allocates: these probes are
+# built only by their tests, which pass on the linker script's message.
+foreach(probe malloc operator_new)
+  set(defines)
+  if(probe STREQUAL "operator_new")
+    set(defines COOP_PROBE_OPERATOR_NEW)
+  endif()
+  coop_add_image(coop_heap_probe_${probe} heap_probe.cpp DEFINES ${defines})
+  set_target_properties(coop_heap_probe_${probe} PROPERTIES EXCLUDE_FROM_ALL ON)
+  add_test(NAME cortex_m.no_heap_guard_rejects_${probe}
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target coop_heap_probe_${probe})
+  set_tests_properties(cortex_m.no_heap_guard_rejects_${probe} PROPERTIES
+                       PASS_REGULAR_EXPRESSION "heap allocation pulled into a bare-metal image"
+                       TIMEOUT 120)
+endforeach()
