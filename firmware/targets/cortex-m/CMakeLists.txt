@@ -47,3 +47,15 @@ foreach(probe malloc operator_new)
                        PASS_REGULAR_EXPRESSION "heap allocation pulled into a bare-metal image"
                        TIMEOUT 120)
 endforeach()
+
+# coop_add_memory_test(IMAGE RAM_BUDGET FLASH_BUDGET): the memory proof of an image.
+function(coop_add_memory_test image ram_budget flash_budget)
+  add_test(NAME cortex_m.${image}_memory_within_budget
+           COMMAND ${CMAKE_COMMAND} -DIMAGE=$<TARGET_FILE:${image}>
+                   "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DSIZE_TOOL=${CMAKE_SIZE}
+                   -DRAM_BUDGET=${ram_budget} -DFLASH_BUDGET=${flash_budget}
+                   -DLABEL=${COOP_QEMU_MACHINE} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_memory.cmake)
+  set_tests_properties(cortex_m.${image}_memory_within_budget PROPERTIES
+                       PASS_REGULAR_EXPRESSION "MEMORY BUDGET OK" TIMEOUT 300)
+endfunction()
+coop_add_memory_test(coop_kinematics_image 16384 65536)

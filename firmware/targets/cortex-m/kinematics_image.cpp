@@ -54,10 +54,7 @@ int imageMain() {
       .scientific(kTolerance, 1)
       .text(")")
       .newline();
-  console()
-      .text("stack_used_bytes ")
-      .integer(static_cast<std::int64_t>(coop::cortexm::stackHighWater()))
-      .newline();
+  coop::cortexm::printStackFigures();
   const bool ok = diff <= kTolerance;
   console().text(ok ? "PASS" : "FAIL").newline();
   return ok ? 0 : 1;

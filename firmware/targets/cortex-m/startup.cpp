@@ -45,6 +45,13 @@ std::size_t stackReserved() {
                                   reinterpret_cast<std::uintptr_t>(__stack_bottom));
 }
 
+void printStackFigures() {
+  console().text("stack_reserved_bytes ").integer(static_cast<std::int64_t>(stackReserved()));
+  console().newline();
+  console().text("stack_used_bytes ").integer(static_cast<std::int64_t>(stackHighWater()));
+  console().newline();
+}
+
 }  // namespace coop::cortexm
 
 // Runs before anything else: no float code, no library call before the FPU

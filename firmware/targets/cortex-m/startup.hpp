@@ -13,6 +13,10 @@ std::size_t stackHighWater();
 /// Size of the reserved stack region [bytes].
 std::size_t stackReserved();
 
+/// Prints "stack_reserved_bytes N" and "stack_used_bytes N" (read by
+/// check_memory.cmake).
+void printStackFigures();
+
 }  // namespace coop::cortexm
 
 /// The image's entry point, called by the reset handler after .data/.bss and
