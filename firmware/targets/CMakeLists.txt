@@ -4,11 +4,38 @@ add_library(coop_targets_common INTERFACE)
 add_library(coop::targets ALIAS coop_targets_common)
 target_include_directories(coop_targets_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
 target_link_libraries(coop_targets_common INTERFACE coop::firmware)
+# The coordinated-cycle parts need the planner (firmware/include/coop/planner.hpp).
+if(EXISTS ${PROJECT_SOURCE_DIR}/firmware/include/coop/planner.hpp)
+  set(COOP_HAVE_PLANNER ON)
+  target_compile_definitions(coop_targets_common INTERFACE COOP_HAVE_PLANNER=1)
+else()
+  set(COOP_HAVE_PLANNER OFF)
+  message(STATUS "coop: no planner yet, target images check the kinematics only")
+endif()
 
 if(NOT CMAKE_CROSSCOMPILING)
   # Host tool that prints common/include/coop/targets/reference_values.hpp.
   add_executable(coop-reference-values reference/make_reference_values.cpp)
   target_link_libraries(coop-reference-values PRIVATE coop::targets coop::settings)
+
+  # One coordinated cycle per run, for callgrind's exact instruction count.
+  if(COOP_HAVE_PLANNER)
+    add_executable(coop-cycle-probe reference/cycle_probe.cpp)
+    target_link_libraries(coop-cycle-probe PRIVATE coop::targets coop::settings)
+  endif()
+
+  # Constant time on the host: callgrind counts of one cycle per scenario
+  # differ by less than 1 %. Not under the sanitizers (valgrind cannot run
+  # ASan binaries).
+  find_program(COOP_VALGRIND valgrind)
+  if(COOP_HAVE_PLANNER AND COOP_BUILD_TESTS AND COOP_VALGRIND AND NOT COOP_SANITIZE)
+    add_test(NAME embedded.host_cycle_constant_time
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference/callgrind_cycle.sh 1 ${COOP_VALGRIND}
+                     $<TARGET_FILE:coop-cycle-probe> paper_stick no_obstacle
+                     obstacle_at_every_poi near_singularity near_joint_limits)
+    set_tests_properties(embedded.host_cycle_constant_time PROPERTIES
+                         PASS_REGULAR_EXPRESSION "CONSTANT TIME OK" TIMEOUT 300)
+  endif()
 endif()
 
 if(COOP_BARE_METAL AND COOP_BUILD_TESTS)

@@ -59,3 +59,23 @@ function(coop_add_memory_test image ram_budget flash_budget)
                        PASS_REGULAR_EXPRESSION "MEMORY BUDGET OK" TIMEOUT 300)
 endfunction()
 coop_add_memory_test(coop_kinematics_image 16384 65536)
+
+# The planner image: the coordinated cycle on every CycleScenario, checked
+# against the host (numerics), its memory (budgets of issue 6: RAM static +
+# stack <= 16 KiB, flash <= 64 KiB) and, on the M7, its instruction counts.
+if(NOT COOP_HAVE_PLANNER)
+  return()
+endif()
+coop_add_image(coop_planner_image planner_image.cpp)
+add_test(NAME cortex_m.planner_cycle_matches_host COMMAND coop_planner_image)
+set_tests_properties(cortex_m.planner_cycle_matches_host PROPERTIES TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "PASS")
+coop_add_memory_test(coop_planner_image 16384 65536)
+if(COOP_QEMU_MACHINE STREQUAL "mps2-an500")
+  add_test(NAME cortex_m.planner_cycle_constant_time
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/count_instructions.sh 1
+                   paper_stick,no_obstacle,obstacle_at_every_poi,near_singularity,near_joint_limits
+                   ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:coop_planner_image>)
+  set_tests_properties(cortex_m.planner_cycle_constant_time PROPERTIES
+                       PASS_REGULAR_EXPRESSION "CONSTANT TIME OK" TIMEOUT 900)
+endif()

@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
 # The constant-time proof on the bare-metal image: exact instruction counts
-# of each phase of the coordinated cycle, per scenario, under
-# qemu-system-arm -singlestep -d exec,nochain (every executed instruction is
-# one "Trace" line). Only the lines between the image's markers
-# coopMeasureBegin/coopMeasureEnd are counted, in a pipe: no log file.
-# The image prints "segment SCENARIO PHASE" for each measured phase, in order.
+# of each phase of the coordinated cycle, per scenario, from QEMU's exec log
+# (-d in_asm,exec,nochain: every executed translation block is one "Trace"
+# line; in_asm lists each block's instructions when it is translated, so the
+# count is the sum of the executed blocks' lengths). With COOP_SINGLESTEP=1
+# the script adds -singlestep (one instruction per block, one Trace line per
+# instruction, as in issue 6); both give the same number (checked on the
+# images), the block mode runs about 10x faster. Only the blocks between the
+# image's markers coopMeasureBegin/coopMeasureEnd count, in a pipe: no log
+# file. The image prints "segment SCENARIO PHASE" for each measured phase.
 #
 # usage: count_instructions.sh MAX_SPREAD_PERCENT COUNTED_SCENARIOS QEMU [ARGS...] IMAGE
 #   COUNTED_SCENARIOS: comma-separated scenario names whose cycles must agree
@@ -17,11 +21,19 @@ messages=$(mktemp)
 trap 'rm -f "$messages"' EXIT
 
 start=$(date +%s)
-counts=$("$@" -singlestep -d exec,nochain -D /dev/stdout 2>"$messages" | awk '
+step=()
+[ "${COOP_SINGLESTEP:-0}" = 1 ] && step=(-singlestep)
+counts=$("$@" "${step[@]}" -d in_asm,exec,nochain -D /dev/stdout 2>"$messages" | awk '
+  # "IN: func" then "0xADDR:  hex  insn" lines: a newly translated block.
+  /^IN:/ { fresh = 1; next }
+  /^0x[0-9a-f]+:/ { if (fresh) { tb = $1; len[tb] = 0; fresh = 0 } len[tb]++; next }
+  # "Trace 0: host [flags/PC/...] func": one execution of the block at PC.
   $1 == "Trace" {
+    split($4, f, "/"); pc = "0x" f[2] ":"
+    if (!(pc in len)) { print "unknown block " pc > "/dev/stderr"; exit 1 }
     if ($NF == "coopMeasureBegin") { on = 1; n = 0; next }
     if ($NF == "coopMeasureEnd") { if (on) print n; on = 0; next }
-    if (on) n++
+    if (on) n += len[pc]
   }')  # set -o pipefail: a failing image fails the script here
 elapsed=$(( $(date +%s) - start ))
 grep -v '^segment ' "$messages" || true

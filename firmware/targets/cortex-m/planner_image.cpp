@@ -16,7 +16,9 @@
 
 // Instruction-count markers: never inlined, so each call is one "Trace" line
 // named after the function in QEMU's exec log.
-extern "C" __attribute__((noinline, used)) void coopMeasureBegin() { asm volatile("" ::: "memory"); }
+extern "C" __attribute__((noinline, used)) void coopMeasureBegin() {
+  asm volatile("" ::: "memory");
+}
 extern "C" __attribute__((noinline, used)) void coopMeasureEnd() { asm volatile("" ::: "memory"); }
 
 namespace {
@@ -101,18 +103,36 @@ int imageMain() {
     if (joint_diff > worst_joint) worst_joint = joint_diff;
     if (any_diff > worst_any) worst_any = any_diff;
 
-    console().text("scenario ").text(probe.scenario).text(": local ").text(coop::toString(st.local))
-        .text(", agree ").text(coop::toString(st.agree)).text(", group ")
-        .text(coop::toString(st.group)).newline();
+    console()
+        .text("scenario ")
+        .text(probe.scenario)
+        .text(": local ")
+        .text(coop::toString(st.local))
+        .text(", agree ")
+        .text(coop::toString(st.agree))
+        .text(", group ")
+        .text(coop::toString(st.group))
+        .newline();
     printJoints("q_d0", &g_values[0]);
     printPosition("w_T_obj_d0", &g_values[7]);
     printPosition("w_T_obj_d ", &g_values[19]);
     printJoints("q_d ", &g_values[31]);
-    console().text("  max |target - host|: joints ").scientific(joint_diff, 3).text(" rad, all ")
-        .scientific(any_diff, 3).text(ok ? "  ok" : "  FAILED").newline();
+    console()
+        .text("  max |target - host|: joints ")
+        .scientific(joint_diff, 3)
+        .text(" rad, all ")
+        .scientific(any_diff, 3)
+        .text(ok ? "  ok" : "  FAILED")
+        .newline();
   }
-  console().text("worst |target - host| joints ").scientific(worst_joint, 3).text(" rad (tolerance ")
-      .scientific(kJointTolerance, 1).text("), all values ").scientific(worst_any, 3).newline();
+  console()
+      .text("worst |target - host| joints ")
+      .scientific(worst_joint, 3)
+      .text(" rad (tolerance ")
+      .scientific(kJointTolerance, 1)
+      .text("), all values ")
+      .scientific(worst_any, 3)
+      .newline();
   coop::cortexm::printStackFigures();
   console().text(all_ok ? "PASS" : "FAIL").newline();
   return all_ok ? 0 : 1;

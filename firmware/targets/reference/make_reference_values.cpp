@@ -11,6 +11,9 @@
 #include <cstdio>
 
 #include "coop/targets/paper_scenario.hpp"
+#ifdef COOP_HAVE_PLANNER
+#include "coop/targets/coordinated_cycle.hpp"
+#endif
 
 namespace {
 
@@ -20,6 +23,16 @@ void printArray(const char* name, const double* values, std::size_t n, const cha
   for (std::size_t i = 0; i < n; ++i) std::printf("    %.17g,\n", values[i]);
   std::printf("}};\n\n");
 }
+
+#ifdef COOP_HAVE_PLANNER
+struct NoProbe {
+  void begin() {}
+  void end() {}
+};
+
+// Static: the planner's scratch is large for a stack frame on small hosts too.
+coop::targets::CycleState<double> g_state;
+#endif
 
 }  // namespace
 
@@ -39,6 +52,31 @@ int main() {
       "namespace coop::targets::reference {\n\n");
   printArray("kKinematicsSample", kin_values, KinematicsSample<double>::kValueCount,
              "Robot 1 at the ready pose: flatten(KinematicsSample).");
+#ifdef COOP_HAVE_PLANNER
+  constexpr std::size_t kValues = coop::targets::cycleValueCount();
+  std::printf(
+      "/// Robot 1's coordinated cycle per CycleScenario (kAllCycleScenarios order):\n"
+      "/// flattenCycle = q_d0, w_T_obj_d0 (p, R), w_T_obj_d (p, R), q_d.\n");
+  std::printf("inline constexpr std::array<std::array<double, %zu>, %zu> kCycleValues{{\n", kValues,
+              coop::targets::kCycleScenarioCount);
+  for (const coop::targets::CycleScenario scenario : coop::targets::kAllCycleScenarios) {
+    coop::targets::prepareCycle(scenario, g_state);
+    NoProbe probe;
+    const coop::targets::CycleStatus st = coop::targets::runCycle(g_state, probe);
+    if (!st.ok()) {
+      std::fprintf(stderr, "coop-reference-values: scenario %s: %s / %s / %s\n",
+                   coop::targets::toString(scenario), coop::toString(st.local),
+                   coop::toString(st.agree), coop::toString(st.group));
+      return 1;
+    }
+    double values[kValues];
+    coop::targets::flattenCycle(g_state, values);
+    std::printf("    {{  // %s\n", coop::targets::toString(scenario));
+    for (std::size_t i = 0; i < kValues; ++i) std::printf("        %.17g,\n", values[i]);
+    std::printf("    }},\n");
+  }
+  std::printf("}};\n\n");
+#endif
   std::printf("}  // namespace coop::targets::reference\n");
   return 0;
 }

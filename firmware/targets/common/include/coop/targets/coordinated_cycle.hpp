@@ -16,11 +16,11 @@
 namespace coop::targets {
 
 enum class CycleScenario : std::uint8_t {
-  kPaper = 0,          ///< ready pose, a vertical stick near robot 1's hand
-  kNoObstacle,         ///< ready pose, nothing in the way
-  kObstacleAtEveryPoi, ///< 8 obstacles: a point and a line within r_obs of each POI
-  kNearSingularity,    ///< arm almost stretched upright (elbow and wrist straight)
-  kNearJointLimits,    ///< every joint within 0.05 rad of a limit
+  kPaper = 0,           ///< ready pose, a vertical stick near robot 1's hand
+  kNoObstacle,          ///< ready pose, nothing in the way
+  kObstacleAtEveryPoi,  ///< 8 obstacles: a point and a line within r_obs of each POI
+  kNearSingularity,     ///< arm almost stretched upright (elbow and wrist straight)
+  kNearJointLimits,     ///< every joint within 0.05 rad of a limit
 };
 inline constexpr std::size_t kCycleScenarioCount = 5;
 inline constexpr std::array<CycleScenario, kCycleScenarioCount> kAllCycleScenarios{
@@ -127,8 +127,8 @@ template <typename Scalar, typename Model, typename Probe>
 CycleStatus runCycle(CycleState<Scalar, Model>& s, Probe& probe) {
   CycleStatus st;
   probe.begin();
-  st.local = localOptim(s.setup, s.params, s.workspace, s.q_now, s.w_T_goal, s.w_obstacles,
-                        s.local);
+  st.local =
+      localOptim(s.setup, s.params, s.workspace, s.q_now, s.w_T_goal, s.w_obstacles, s.local);
   probe.end();
   probe.begin();
   s.proposals.clear();
@@ -137,8 +137,8 @@ CycleStatus runCycle(CycleState<Scalar, Model>& s, Probe& probe) {
   st.agree = agreeOnObjectPose(s.proposals, s.w_T_obj_d);
   probe.end();
   probe.begin();
-  st.group = groupOptim(s.setup, s.params, s.workspace, s.q_now, s.w_T_obj_d, s.w_obstacles,
-                        s.group);
+  st.group =
+      groupOptim(s.setup, s.params, s.workspace, s.q_now, s.w_T_obj_d, s.w_obstacles, s.group);
   probe.end();
   return st;
 }
