@@ -8,7 +8,7 @@ if(NOT COOP_TARGET_SCALAR)
 endif()
 
 # Startup, semihosting and console as objects, so the vector table is always linked.
-add_library(coop_cortexm_runtime OBJECT startup.cpp semihosting.cpp console.cpp)
+add_library(coop_cortexm_runtime OBJECT startup.cpp semihosting.cpp console.cpp markers.cpp)
 target_link_libraries(coop_cortexm_runtime PUBLIC coop::settings)
 target_include_directories(coop_cortexm_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -31,6 +31,15 @@ coop_add_image(coop_kinematics_image kinematics_image.cpp)
 add_test(NAME cortex_m.kinematics_matches_host COMMAND coop_kinematics_image)
 set_tests_properties(cortex_m.kinematics_matches_host PROPERTIES TIMEOUT 60
                      PASS_REGULAR_EXPRESSION "PASS")
+
+# The two counting modes of count_instructions.sh (block lengths from in_asm,
+# and one instruction per block with -singlestep) give the same count.
+add_test(NAME cortex_m.instruction_count_modes_agree
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_count_modes.sh
+                 ${CMAKE_CURRENT_SOURCE_DIR}/count_instructions.sh
+                 ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:coop_kinematics_image>)
+set_tests_properties(cortex_m.instruction_count_modes_agree PROPERTIES
+                     PASS_REGULAR_EXPRESSION "COUNT MODES AGREE" TIMEOUT 120)
 
 # The no-heap guard must reject an image that allocates: these probes are
 # built only by their tests, which pass on the linker script's message.

@@ -12,7 +12,8 @@
 #
 # usage: count_instructions.sh MAX_SPREAD_PERCENT COUNTED_SCENARIOS QEMU [ARGS...] IMAGE
 #   COUNTED_SCENARIOS: comma-separated scenario names whose cycles must agree
-#   to MAX_SPREAD_PERCENT (max/min - 1).
+#   to MAX_SPREAD_PERCENT (max/min - 1). MAX_SPREAD_PERCENT "-": only print
+#   "SCENARIO PHASE COUNT" per segment.
 set -euo pipefail
 max_spread=$1
 counted=$2
@@ -44,6 +45,10 @@ if [ "${#segments[@]}" -eq 0 ] || [ "${#segments[@]}" -ne "${#numbers[@]}" ]; th
   exit 1
 fi
 
+if [ "$max_spread" = "-" ]; then
+  paste -d' ' <(printf '%s\n' "${segments[@]}") <(printf '%s\n' "${numbers[@]}")
+  exit 0
+fi
 awk -v max_spread="$max_spread" -v counted="$counted" -v elapsed="$elapsed" '
   BEGIN { n = split(counted, names, ","); for (i = 1; i <= n; ++i) want[names[i]] = 1 }
   {

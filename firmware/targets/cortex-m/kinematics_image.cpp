@@ -9,6 +9,7 @@
 #include "coop/targets/compare.hpp"
 #include "coop/targets/paper_scenario.hpp"
 #include "coop/targets/reference_values.hpp"
+#include "markers.hpp"
 #include "startup.hpp"
 
 namespace {
@@ -25,7 +26,10 @@ double g_values[Sample::kValueCount];
 
 int imageMain() {
   using coop::cortexm::console;
+  // Measured (check_count_modes.sh compares the two counting modes on it).
+  coop::cortexm::beginSegment("ready_pose", "kinematics");
   coop::targets::computeKinematicsSample(g_sample);
+  coop::cortexm::endSegment();
   coop::targets::flatten(g_sample, g_values);
   const auto& expected = coop::targets::reference::kKinematicsSample;
   static_assert(expected.size() == Sample::kValueCount, "reference header out of date");

@@ -12,6 +12,7 @@
 #include "coop/targets/compare.hpp"
 #include "coop/targets/coordinated_cycle.hpp"
 #include "coop/targets/reference_values.hpp"
+#include "markers.hpp"
 #include "startup.hpp"
 
 // Instruction-count markers: never inlined, so each call is one "Trace" line
@@ -40,11 +41,10 @@ struct MarkerProbe {
   int phase = 0;
   void begin() {
     static constexpr const char* kPhases[3] = {"local", "agree", "group"};
-    console().text("segment ").text(scenario).text(" ").text(kPhases[phase % 3]).newline();
+    coop::cortexm::beginSegment(scenario, kPhases[phase % 3]);
     ++phase;
-    coopMeasureBegin();
   }
-  void end() { coopMeasureEnd(); }
+  void end() { coop::cortexm::endSegment(); }
 };
 
 void printJoints(const char* label, const double* q) {
