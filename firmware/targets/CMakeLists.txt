@@ -13,16 +13,25 @@ else()
   message(STATUS "coop: no planner yet, target images check the kinematics only")
 endif()
 
+# One coordinated cycle per scenario: callgrind's count on the host, and the
+# phase counts under qemu-user on the Linux targets.
+if(COOP_HAVE_PLANNER AND NOT COOP_BARE_METAL)
+  add_executable(coop-cycle-probe reference/cycle_probe.cpp)
+  target_link_libraries(coop-cycle-probe PRIVATE coop::targets coop::settings)
+  if(CMAKE_CROSSCOMPILING AND COOP_BUILD_TESTS)
+    add_test(NAME embedded.target_cycle_constant_time
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cortex-m/count_instructions.sh 1
+                     paper_stick,no_obstacle,obstacle_at_every_poi,near_singularity,near_joint_limits
+                     ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:coop-cycle-probe> --segments all)
+    set_tests_properties(embedded.target_cycle_constant_time PROPERTIES
+                         PASS_REGULAR_EXPRESSION "CONSTANT TIME OK" TIMEOUT 900)
+  endif()
+endif()
+
 if(NOT CMAKE_CROSSCOMPILING)
   # Host tool that prints common/include/coop/targets/reference_values.hpp.
   add_executable(coop-reference-values reference/make_reference_values.cpp)
   target_link_libraries(coop-reference-values PRIVATE coop::targets coop::settings)
-
-  # One coordinated cycle per run, for callgrind's exact instruction count.
-  if(COOP_HAVE_PLANNER)
-    add_executable(coop-cycle-probe reference/cycle_probe.cpp)
-    target_link_libraries(coop-cycle-probe PRIVATE coop::targets coop::settings)
-  endif()
 
   # Constant time on the host: callgrind counts of one cycle per scenario
   # differ by less than 1 %. Not under the sanitizers (valgrind cannot run

@@ -71,9 +71,9 @@ TEST_P(CycleReference, CoordinatedCycleMatchesTheHostComputation) {
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, CycleReference,
                          ::testing::Range<std::size_t>(0, coop::targets::kCycleScenarioCount),
-                         [](const ::testing::TestParamInfo<std::size_t>& info) {
+                         [](const ::testing::TestParamInfo<std::size_t>& param) {
                            return std::string(coop::targets::toString(
-                               coop::targets::kAllCycleScenarios[info.param]));
+                               coop::targets::kAllCycleScenarios[param.param]));
                          });
 #endif
 

@@ -24,13 +24,18 @@ trap 'rm -f "$messages"' EXIT
 start=$(date +%s)
 step=()
 [ "${COOP_SINGLESTEP:-0}" = 1 ] && step=(-singlestep)
-counts=$("$@" "${step[@]}" -d in_asm,exec,nochain -D /dev/stdout 2>"$messages" | awk '
+# QEMU's options go right after the emulator's name: qemu-user (aarch64,
+# armhf) wants them before the program, qemu-system takes them anywhere.
+emulator=$1
+shift
+counts=$("$emulator" "${step[@]}" -d in_asm,exec,nochain -D /dev/stdout "$@" 2>"$messages" | awk '
+  function key(hex) { sub(/^0x/, "", hex); sub(/:$/, "", hex); sub(/^0+/, "", hex); return hex }
   # "IN: func" then "0xADDR:  hex  insn" lines: a newly translated block.
   /^IN:/ { fresh = 1; next }
-  /^0x[0-9a-f]+:/ { if (fresh) { tb = $1; len[tb] = 0; fresh = 0 } len[tb]++; next }
+  /^0x[0-9a-f]+:/ { if (fresh) { tb = key($1); len[tb] = 0; fresh = 0 } len[tb]++; next }
   # "Trace 0: host [flags/PC/...] func": one execution of the block at PC.
   $1 == "Trace" {
-    split($4, f, "/"); pc = "0x" f[2] ":"
+    split($4, f, "/"); pc = key(f[2])
     if (!(pc in len)) { print "unknown block " pc > "/dev/stderr"; exit 1 }
     if ($NF == "coopMeasureBegin") { on = 1; n = 0; next }
     if ($NF == "coopMeasureEnd") { if (on) print n; on = 0; next }

@@ -1,12 +1,20 @@
-// coop-cycle-probe SCENARIO: runs robot 1's coordinated cycle of one
-// CycleScenario once, inside coopHostCycle, so that
+// coop-cycle-probe [--segments] SCENARIO|all: runs robot 1's coordinated
+// cycle of one CycleScenario (or of each in turn) once per scenario.
 //   valgrind --tool=callgrind --toggle-collect=coopHostCycle coop-cycle-probe NAME
 // counts the host instructions of exactly one cycle (callgrind_cycle.sh).
+// With --segments each phase is bracketed by coopMeasureBegin/End and
+// announced on stderr as "segment SCENARIO PHASE", so that
+// count_instructions.sh counts the phases under qemu-user (aarch64, armhf).
 
 #include <cstdio>
 #include <cstring>
 
 #include "coop/targets/coordinated_cycle.hpp"
+
+extern "C" __attribute__((noinline, used)) void coopMeasureBegin() {
+  asm volatile("" ::: "memory");
+}
+extern "C" __attribute__((noinline, used)) void coopMeasureEnd() { asm volatile("" ::: "memory"); }
 
 namespace {
 
@@ -15,32 +23,64 @@ struct NoProbe {
   void end() {}
 };
 
+struct SegmentProbe {
+  const char* scenario = "";
+  int phase = 0;
+  void begin() {
+    static constexpr const char* kPhases[3] = {"local", "agree", "group"};
+    std::fprintf(stderr, "segment %s %s\n", scenario, kPhases[phase++ % 3]);
+    std::fflush(stderr);
+    coopMeasureBegin();
+  }
+  void end() { coopMeasureEnd(); }
+};
+
 coop::targets::CycleState<double> g_state;
+bool g_segments = false;
+const char* g_name = "";
 
 }  // namespace
 
 extern "C" __attribute__((noinline)) int coopHostCycle() {
+  if (g_segments) {
+    SegmentProbe probe;
+    probe.scenario = g_name;
+    return coop::targets::runCycle(g_state, probe).ok() ? 0 : 1;
+  }
   NoProbe probe;
   return coop::targets::runCycle(g_state, probe).ok() ? 0 : 1;
 }
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: coop-cycle-probe SCENARIO\nscenarios:");
+  int arg = 1;
+  if (arg < argc && std::strcmp(argv[arg], "--segments") == 0) {
+    g_segments = true;
+    ++arg;
+  }
+  if (arg + 1 != argc) {
+    std::fprintf(stderr, "usage: coop-cycle-probe [--segments] SCENARIO|all\nscenarios:");
     for (const auto s : coop::targets::kAllCycleScenarios) {
       std::fprintf(stderr, " %s", coop::targets::toString(s));
     }
     std::fprintf(stderr, "\n");
     return 2;
   }
+  const bool all = std::strcmp(argv[arg], "all") == 0;
+  int ran = 0;
+  int failed = 0;
   for (const auto s : coop::targets::kAllCycleScenarios) {
-    if (std::strcmp(argv[1], coop::targets::toString(s)) != 0) continue;
+    g_name = coop::targets::toString(s);
+    if (!all && std::strcmp(argv[arg], g_name) != 0) continue;
     coop::targets::prepareCycle(s, g_state);
     const int rc = coopHostCycle();
-    std::printf("%s: %s, q_d[0] = %.9f rad\n", argv[1], rc == 0 ? "ok" : "planner error",
+    std::printf("%s: %s, q_d[0] = %.9f rad\n", g_name, rc == 0 ? "ok" : "planner error",
                 static_cast<double>(g_state.group.q_d(0)));
-    return rc;
+    ++ran;
+    failed += rc;
   }
-  std::fprintf(stderr, "coop-cycle-probe: unknown scenario '%s'\n", argv[1]);
-  return 2;
+  if (ran == 0) {
+    std::fprintf(stderr, "coop-cycle-probe: unknown scenario '%s'\n", argv[arg]);
+    return 2;
+  }
+  return failed == 0 ? 0 : 1;
 }
