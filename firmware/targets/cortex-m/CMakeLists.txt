@@ -80,11 +80,11 @@ add_test(NAME cortex_m.planner_cycle_matches_host COMMAND coop_planner_image)
 set_tests_properties(cortex_m.planner_cycle_matches_host PROPERTIES TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "PASS")
 coop_add_memory_test(coop_planner_image 16384 65536)
-if(COOP_QEMU_MACHINE STREQUAL "mps2-an500")
-  add_test(NAME cortex_m.planner_cycle_constant_time
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/count_instructions.sh 1
-                   paper_stick,no_obstacle,obstacle_at_every_poi,near_singularity,near_joint_limits
-                   ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:coop_planner_image>)
-  set_tests_properties(cortex_m.planner_cycle_constant_time PROPERTIES
-                       PASS_REGULAR_EXPRESSION "CONSTANT TIME OK" TIMEOUT 900)
-endif()
+# Constant time (issue 6 asks it of the M7; the M4F's counts are the
+# README's figures for that target).
+add_test(NAME cortex_m.planner_cycle_constant_time
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/count_instructions.sh 1
+                 paper_stick,no_obstacle,obstacle_at_every_poi,near_singularity,near_joint_limits
+                 ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:coop_planner_image>)
+set_tests_properties(cortex_m.planner_cycle_constant_time PROPERTIES
+                     PASS_REGULAR_EXPRESSION "CONSTANT TIME OK" TIMEOUT 900)
