@@ -1,30 +1,25 @@
 #pragma once
-// The paper's two-arm set-up (Sec. 5), shared by the target test images, the
-// host tool that computes their reference values and the tests that compare
-// them: robot 1 at the world origin, robot 2 at (0.956, 0, 0) turned 180 deg
-// about z, both at the ready pose, the object frame midway between the two
-// TCPs with robot 1's TCP orientation. Heap-free; Scalar is float or double.
+// The paper's two-arm set-up (Sec. 5; coop/planner/paper_setup.hpp), as the
+// target test images, the host tool that computes their reference values and
+// the tests that compare them use it: robot 1 at the world origin, robot 2 at
+// (0.956, 0, 0) turned 180 deg about z, both at the ready pose, the object
+// frame world-aligned midway between the two TCPs. Heap-free; Scalar is float
+// or double.
 
 #include <array>
 #include <cstddef>
 
 #include "coop/kinematics.hpp"
+#include "coop/planner/paper_setup.hpp"
 
 namespace coop::targets {
 
-/// Distance of robot 2's base from robot 1's along world x [m].
-inline constexpr double kRobot2BaseX = 0.956;
 inline constexpr int kRobotCount = 2;
 
-/// w_T_b of robot r (0 or 1). The 180 deg turn is written exactly (no sin(pi)).
+/// w_T_b of robot r (0 or 1): the planner's paperBase for a team of two.
 template <typename Scalar>
 Transform<Scalar> robotBase(int robot) {
-  Transform<Scalar> w_T_b;
-  if (robot == 1) {
-    w_T_b.R.diagonal() << Scalar(-1), Scalar(-1), Scalar(1);
-    w_T_b.p = Vec3<Scalar>(Scalar(kRobot2BaseX), Scalar(0), Scalar(0));
-  }
-  return w_T_b;
+  return paperBase<Scalar>(robot, kRobotCount);
 }
 
 /// The ready pose q_ready = q_mpb [rad].
@@ -35,33 +30,24 @@ JointVector<Scalar, Model> readyPose() {
   return q;
 }
 
-/// w_T_ee of robot r at joint positions q.
-template <typename Scalar, typename Model = PandaModel>
-Transform<Scalar> worldTcp(int robot, const JointVector<Scalar, Model>& q) {
-  KinematicsData<Scalar, Model> data;
-  forwardKinematics(data, q);
-  return robotBase<Scalar>(robot) * data.tcp;
-}
-
-/// w_T_obj at the start: midway between the TCPs at the ready pose, oriented
-/// as robot 1's TCP. It is also the paper's transport goal (a constant pose
-/// equal to the object's initial tension-free pose).
+/// w_T_obj at the start (the planner's paperTeam: world-aligned, midway
+/// between the TCPs at the ready pose). It is also the paper's transport goal
+/// (a constant pose equal to the object's initial tension-free pose).
 template <typename Scalar, typename Model = PandaModel>
 Transform<Scalar> initialObjectPose() {
-  const JointVector<Scalar, Model> q = readyPose<Scalar, Model>();
-  const Transform<Scalar> ee1 = worldTcp<Scalar, Model>(0, q);
-  const Transform<Scalar> ee2 = worldTcp<Scalar, Model>(1, q);
+  std::array<RobotSetup<Scalar>, kRobotCount> robots;
   Transform<Scalar> w_T_obj;
-  w_T_obj.R = ee1.R;
-  w_T_obj.p = Scalar(0.5) * (ee1.p + ee2.p);
+  paperTeam<Scalar, Model>(kRobotCount, robots, w_T_obj);
   return w_T_obj;
 }
 
 /// ee_T_obj of robot r: the grasp that holds the object at initialObjectPose.
 template <typename Scalar, typename Model = PandaModel>
 Transform<Scalar> grasp(int robot) {
-  return worldTcp<Scalar, Model>(robot, readyPose<Scalar, Model>()).inverse() *
-         initialObjectPose<Scalar, Model>();
+  std::array<RobotSetup<Scalar>, kRobotCount> robots;
+  Transform<Scalar> w_T_obj;
+  paperTeam<Scalar, Model>(kRobotCount, robots, w_T_obj);
+  return robots[static_cast<std::size_t>(robot)].ee_T_obj;
 }
 
 /// Robot 1's kinematics at the ready pose: what the first target image checks.
