@@ -15,13 +15,6 @@
 #include "markers.hpp"
 #include "startup.hpp"
 
-// Instruction-count markers: never inlined, so each call is one "Trace" line
-// named after the function in QEMU's exec log.
-extern "C" __attribute__((noinline, used)) void coopMeasureBegin() {
-  asm volatile("" ::: "memory");
-}
-extern "C" __attribute__((noinline, used)) void coopMeasureEnd() { asm volatile("" ::: "memory"); }
-
 namespace {
 
 using coop::cortexm::console;
