@@ -18,6 +18,9 @@ set(COOP_BARE_METAL_FLAGS
 set(CMAKE_C_FLAGS_INIT "${COOP_CPU_FLAGS} -mthumb -ffunction-sections -fdata-sections")
 set(CMAKE_CXX_FLAGS_INIT "${COOP_BARE_METAL_FLAGS}")
 set(CMAKE_ASM_FLAGS_INIT "${COOP_CPU_FLAGS} -mthumb")
+# -O2, not -O3: -O3's unrolling makes the M7 planner image ~81 KB (over the
+# 64 KiB flash budget) for 1.17x fewer instructions; at -O2 it is ~61 KB.
+set(CMAKE_CXX_FLAGS_RELEASE_INIT "-O2 -DNDEBUG")
 set(CMAKE_EXE_LINKER_FLAGS_INIT "${COOP_CPU_FLAGS} -mthumb -nostartfiles -Wl,--gc-sections")
 
 set(CMAKE_FIND_ROOT_PATH /usr/lib/arm-none-eabi)
