@@ -53,7 +53,7 @@ struct CycleState {
   JointVector<Scalar, Model> q_now{};
   Transform<Scalar> w_T_goal{};
   ObstacleSet<Scalar, kMaxObstacles> w_obstacles{};
-  PoseSet<Scalar, kMaxRobots> proposals{};
+  PoseSet<Scalar, kRobotCount> proposals{};  // the team of two: 2 proposals
   LocalResult<Scalar, Model> local{};
   Transform<Scalar> w_T_obj_d{};
   GroupResult<Scalar, Model> group{};
