@@ -54,7 +54,7 @@ foreach(probe malloc operator_new)
            COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target coop_heap_probe_${probe})
   set_tests_properties(cortex_m.no_heap_guard_rejects_${probe} PROPERTIES
                        PASS_REGULAR_EXPRESSION "heap allocation pulled into a bare-metal image"
-                       TIMEOUT 120)
+                       TIMEOUT 120 RESOURCE_LOCK coop_build_tree)
 endforeach()
 
 # coop_add_memory_test(IMAGE RAM_BUDGET FLASH_BUDGET): the memory proof of an image.
