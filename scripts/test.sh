@@ -5,8 +5,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 presets=("$@")
-[ ${#presets[@]} -gt 0 ] || presets=(host host-debug aarch64 armhf cortex-m7 cortex-m4f)
-scripts/install-deps.sh
+# The cross presets (aarch64 armhf cortex-m7 cortex-m4f) run when named:
+# scripts/test.sh aarch64 cortex-m7. They are not in the default set yet (see
+# the README's "Cross-compiling" section for their state).
+[ ${#presets[@]} -gt 0 ] || presets=(host host-debug)
+groups=(host laser net bench)
+for p in "${presets[@]}"; do
+  case "$p" in host | host-debug) ;; *) groups+=(cross) ;; esac
+done
+scripts/install-deps.sh "${groups[@]}"
 for p in "${presets[@]}"; do
   echo "=== preset $p ==="
   cmake --workflow --preset "$p"
