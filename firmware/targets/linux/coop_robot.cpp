@@ -180,7 +180,7 @@ bool parseArgs(int argc, char** argv, Options& o) {
          !o.key_file.empty() && o.period_ms > 0 && o.deadline_ms > 0 && o.hold_ms > 0;
 }
 
-void printPose(std::FILE* f, const coop::wire::WirePose& w) {
+[[maybe_unused]] void printPose(std::FILE* f, const coop::wire::WirePose& w) {
   for (float v : w.p) std::fprintf(f, ",%.9g", static_cast<double>(v));
   for (float v : w.q) std::fprintf(f, ",%.9g", static_cast<double>(v));
 }
