@@ -9,3 +9,23 @@ coop_add_test(test_planner_no_heap test_planner_no_heap.cpp LIBS coop::firmware)
 target_compile_definitions(test_planner_no_heap PRIVATE EIGEN_RUNTIME_NO_MALLOC
                                                         EIGEN_INITIALIZE_MATRICES_BY_NAN)
 target_compile_options(test_planner_no_heap PRIVATE -UNDEBUG)
+
+# Convergence (issue 8): the smooth law's continuity and the fast solver.
+coop_add_test(test_smooth_law test_smooth_law.cpp LIBS coop::firmware)
+coop_add_test(test_fast_solver test_fast_solver.cpp LIBS coop::firmware)
+coop_add_test(test_fast_solver_no_heap test_fast_solver_no_heap.cpp LIBS coop::firmware)
+target_compile_definitions(test_fast_solver_no_heap PRIVATE EIGEN_RUNTIME_NO_MALLOC
+                                                            EIGEN_INITIALIZE_MATRICES_BY_NAN)
+target_compile_options(test_fast_solver_no_heap PRIVATE -UNDEBUG)
+
+# The fast solver's worst-case instruction count, printed by callgrind (Release only:
+# the count is meaningless in a sanitizer build).
+find_program(COOP_VALGRIND valgrind)
+add_executable(fast_solver_instructions fast_solver_instructions.cpp)
+target_link_libraries(fast_solver_instructions PRIVATE coop::firmware coop::settings)
+if(COOP_VALGRIND AND NOT COOP_SANITIZE)
+  add_test(NAME fast_solver_instructions
+           COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:fast_solver_instructions>
+                   -D VALGRIND=${COOP_VALGRIND} -D OUT=${CMAKE_CURRENT_BINARY_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/fast_solver_instructions.cmake)
+endif()

@@ -8,13 +8,11 @@
 // is left out: its motion is fixed by the agreement).
 
 #include "coop/planner/damping.hpp"
+#include "coop/planner/fast_solver.hpp"
 #include "coop/planner/planner_terms.hpp"
 #include "coop/planner/validation.hpp"
 
 namespace coop {
-
-/// The first POI index GroupOptim uses (kAllPois: object, gripper, wrist, elbow).
-inline constexpr int kGroupFirstPoi = 1;
 
 /// Plans the reference under the agreement w_T_obj_d (world frame), starting
 /// from q_now. Returns kOk and fills `out`, or an error status and leaves
@@ -31,6 +29,9 @@ Status groupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& 
                                    validateJoints<Scalar, Model>(q_now, params.q_tolerance),
                                    validateTransform(w_T_obj_d), validateObstacles(w_obstacles)});
   if (input != Status::kOk) return input;
+  if (params.solver == Solver::kFast) {
+    return detail::fastGroupOptim(robot, params, ws, q_now, w_T_obj_d, w_obstacles, out);
+  }
 
   detail::prepare(params, robot, w_obstacles, ws);
   const Transform<Scalar> b_T_obj_d = robot.w_T_b.inverse() * w_T_obj_d;

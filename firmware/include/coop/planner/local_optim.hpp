@@ -3,6 +3,7 @@
 // q += A^-1 b dt_itr with A, b of Eq. (10) and xdot_trp = K_trp x~(T_goal, T_obj(q))
 // (Eq. 3), all four POIs (object, gripper, wrist, elbow), solved by Cholesky.
 
+#include "coop/planner/fast_solver.hpp"
 #include "coop/planner/planner_terms.hpp"
 #include "coop/planner/validation.hpp"
 
@@ -24,6 +25,9 @@ Status localOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& 
                                    validateJoints<Scalar, Model>(q_now, params.q_tolerance),
                                    validateTransform(w_T_goal), validateObstacles(w_obstacles)});
   if (input != Status::kOk) return input;
+  if (params.solver == Solver::kFast) {
+    return detail::fastLocalOptim(robot, params, ws, q_now, w_T_goal, w_obstacles, out);
+  }
 
   detail::prepare(params, robot, w_obstacles, ws);
   const Transform<Scalar> b_T_goal = robot.w_T_b.inverse() * w_T_goal;

@@ -16,6 +16,16 @@ enum class ObstacleLaw : std::uint8_t {
   kSmooth = 1,  ///< W_obs * h((r_obs - |d|) / band), h the smoothstep (DESIGN.md)
 };
 
+/// How a planner call finds its stationary point.
+enum class Solver : std::uint8_t {
+  kEuler = 0,  ///< the paper's fixed-step loop (T_itr / dt_itr steps), the default
+  kFast = 1,   ///< Newton steps with a line search on the same stationary point
+               ///< (fast_solver.hpp); needs the smooth law and scalar-like gains
+};
+
+/// The hard cap of the fast solver's iterations (bounds its worst case).
+inline constexpr int kMaxFastIterations = 30;
+
 template <typename Scalar, typename Model = PandaModel>
 struct Params {
   static constexpr int kDof = Model::kDof;
@@ -37,6 +47,11 @@ struct Params {
 
   ObstacleLaw obstacle_law = ObstacleLaw::kPaper;
   Scalar obstacle_band = Scalar(0.05);  ///< smooth law's ramp width [m]
+
+  Solver solver = Solver::kEuler;
+  /// Iterations of the fast solver (each: one Newton step with a line search),
+  /// 1..kMaxFastIterations; it always runs all of them unless early_exit_qdot > 0.
+  int fast_iterations = 20;
 
   /// Joint-limit term (beyond the paper): inside `limit_margin` of a limit the
   /// joint is pulled back to the margin's edge with K_lim, weighted by

@@ -2,6 +2,7 @@
 // Input checks of the planner. Every entry point validates its inputs before
 // touching its outputs, so a bad input leaves the output as it was.
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 
@@ -46,6 +47,34 @@ bool isSymmetricPositiveDefinite(const Eigen::Matrix<Scalar, N, N>& W) {
   return d.minCoeff() > Scalar(0) && d.maxCoeff() / d.minCoeff() < Scalar(1e6);
 }
 
+/// The fast solver minimises a potential whose gradient is b of Eq. (10). It
+/// exists for the smooth law (the paper's law has no continuous gradient) when
+/// W1 K_trp is symmetric with no position/rotation coupling and a scalar
+/// rotation block, W_obs K_obs is a multiple of the identity and W3 K_mpb is
+/// symmetric: true for the paper's scalar gains. Also 1 <= fast_iterations <= cap.
+template <typename Scalar, typename Model>
+bool fastSolverApplies(const Params<Scalar, Model>& p) {
+  if (p.obstacle_law != ObstacleLaw::kSmooth) return false;
+  if (p.fast_iterations < 1 || p.fast_iterations > kMaxFastIterations) return false;
+  const auto close = [](auto a, auto b) {
+    const Scalar scale = std::max(Scalar(1), b.cwiseAbs().maxCoeff());
+    return (a - b).cwiseAbs().maxCoeff() <= Scalar(1e-5) * scale;
+  };
+  const Mat6<Scalar> C1 = p.W1 * p.K_trp;
+  Mat6<Scalar> C1_expected = Mat6<Scalar>::Zero();
+  C1_expected.template topLeftCorner<3, 3>() = C1.template topLeftCorner<3, 3>();
+  C1_expected.template bottomRightCorner<3, 3>() =
+      (C1.template bottomRightCorner<3, 3>().trace() / Scalar(3)) * Mat3<Scalar>::Identity();
+  if (!close(C1, C1_expected) || !close(C1, Mat6<Scalar>(C1.transpose()))) return false;
+  if (!isSymmetricPositiveDefinite(C1)) return false;
+  const Mat3<Scalar> Co = p.W_obs * p.K_obs;
+  if (!close(Co, Mat3<Scalar>((Co.trace() / Scalar(3)) * Mat3<Scalar>::Identity()))) return false;
+  if (!(Co.trace() > Scalar(0))) return false;
+  const Eigen::Matrix<Scalar, Model::kDof, Model::kDof> C3 = p.W3 * p.K_mpb;
+  using MatJ = Eigen::Matrix<Scalar, Model::kDof, Model::kDof>;
+  return close(C3, MatJ(C3.transpose())) && isSymmetricPositiveDefinite(C3);
+}
+
 template <typename Scalar, typename Model>
 Status validateParams(const Params<Scalar, Model>& p) {
   const bool finite = p.K_trp.allFinite() && p.W1.allFinite() && p.K_obs.allFinite() &&
@@ -70,6 +99,8 @@ Status validateParams(const Params<Scalar, Model>& p) {
   if (p.obstacle_law != ObstacleLaw::kPaper && p.obstacle_law != ObstacleLaw::kSmooth) {
     return Status::kInvalidArgument;
   }
+  if (p.solver != Solver::kEuler && p.solver != Solver::kFast) return Status::kInvalidArgument;
+  if (p.solver == Solver::kFast && !fastSolverApplies(p)) return Status::kInvalidArgument;
   for (int i = 0; i < Model::kDof; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (p.q_mpb(i) < Scalar(Model::kQMin[k]) || p.q_mpb(i) > Scalar(Model::kQMax[k])) {

@@ -21,6 +21,8 @@ namespace coop {
 /// Rows of the stacked least-squares system: 6 transport rows, then 3 per POI.
 inline constexpr int kTransportRows = 6;
 inline constexpr int kStackRows = kTransportRows + 3 * kPoiCount;
+/// The first POI index GroupOptim uses (kAllPois: object, gripper, wrist, elbow).
+inline constexpr int kGroupFirstPoi = 1;
 
 template <typename Scalar, typename Model = PandaModel>
 struct PlannerWorkspace {

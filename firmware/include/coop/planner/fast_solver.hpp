@@ -1,0 +1,371 @@
+#pragma once
+// The fast solver (params.solver = kFast): the stationary point of the Euler
+// loops of Alg. 1 and Alg. 2, found by Newton steps instead of T_itr / dt_itr
+// small ones.
+//
+// LocalOptim. The Euler loop q += A(q)^-1 b(q) dt stops moving where b(q) = 0
+// (A is SPD). With the smooth law and scalar-like gains (fastSolverApplies),
+// b = -grad P for the potential
+//   P(q) = 1/2 x~^T W1 K_trp x~ + sum_pairs c Phi(|d|) + 1/2 e^T W3 K_mpb e + P_lim(q),
+// e = q - q_mpb, c = W_obs K_obs (a scalar), Phi' (r) = -h((r_obs - r) / band) r,
+// so the stable stationary points are P's local minima. Each iteration takes
+// the Newton step on b = 0 (Jacobian of b by forward differences, LU) and, as
+// fallback, the Gauss-Newton step A_e^-1 b (A_e = A with every weight times its
+// gain, the Gauss-Newton matrix of P), and keeps the first trial step length
+// that decreases P enough (Armijo); trial points are clamped to the position limits.
+//
+// GroupOptim. The constrained Euler loop stops where qdot = Gamma^-1 (Theta +
+// J^T lambda) = 0 with lambda = (M + mu^2 I)^-1 (xdot_d - J Gamma^-1 Theta);
+// substituting gives exactly
+//   F(q, lambda) = [Theta(q) + J(q)^T lambda ; K_trp x~(T_obj_d, T_obj(q)) - mu^2(q) lambda] = 0,
+// the KKT conditions of Eq. (11) at zero velocity (mu = 0 away from
+// singularities: the object sits at T_obj_d and the joint forces balance in the
+// constraint's normal space). Newton steps on (q, lambda) with a line search on |F|^2.
+//
+// Cost: every iteration evaluates the same terms (1 + kDof finite-difference
+// evaluations, a fixed set of trial points), params.fast_iterations times,
+// so the instruction count does not depend on the input unless early_exit_qdot
+// > 0 stops it (then at the first iterate whose residual |b| or |F| is below it).
+// Results: convergence.steps = iterations whose starting residual was above
+// the solver's tolerance, last_qdot = |A^-1 b| (LocalOptim; the Euler step at the
+// result) or |qdot| of the coordinated step (GroupOptim). The integrated costs
+// (PlanCosts) are those of a zero-length horizon: zero.
+
+#include <Eigen/LU>
+
+#include "coop/planner/damping.hpp"
+#include "coop/planner/planner_terms.hpp"
+
+namespace coop::detail {
+
+/// Number of trial step lengths per direction in the line search.
+inline constexpr int kFastTrials = 4;
+
+template <typename Scalar>
+constexpr Scalar fastTrialLength(int k) {
+  return k == 0 ? Scalar(1) : k == 1 ? Scalar(0.5) : k == 2 ? Scalar(0.25) : Scalar(0.1);
+}
+
+/// Longest joint move of one GroupOptim Newton step [rad].
+template <typename Scalar>
+inline constexpr Scalar kFastGroupTrustRegion = Scalar(0.1);
+
+/// Forward-difference step for Jacobians of the residual [rad].
+template <typename Scalar>
+Scalar fastDifferenceStep() {
+  return std::sqrt(std::numeric_limits<Scalar>::epsilon());
+}
+
+/// Residual below which an iterate counts as stationary (relative to 1).
+template <typename Scalar>
+Scalar fastTolerance() {
+  return Scalar(1e3) * std::numeric_limits<Scalar>::epsilon();
+}
+
+/// The parameters whose A is the Gauss-Newton matrix of P and whose b is the
+/// same as the original's: every weight times its gain, every gain 1.
+template <typename Scalar, typename Model>
+Params<Scalar, Model> gainWeightedParams(const Params<Scalar, Model>& p) {
+  Params<Scalar, Model> e = p;
+  e.W1 = p.W1 * p.K_trp;
+  e.W1 = Scalar(0.5) * (e.W1 + e.W1.transpose()).eval();
+  e.K_trp.setIdentity();
+  e.W_obs = ((p.W_obs * p.K_obs).trace() / Scalar(3)) * Mat3<Scalar>::Identity();
+  e.K_obs.setIdentity();
+  e.W3 = p.W3 * p.K_mpb;
+  e.W3 = Scalar(0.5) * (e.W3 + e.W3.transpose()).eval();
+  e.K_mpb.setIdentity();
+  e.W_lim = p.W_lim * p.K_lim;
+  e.K_lim = Scalar(1);
+  return e;
+}
+
+/// Integral of s * r over the radii above r for the smooth weight s (see the
+/// header comment), elementwise and branch-free.
+template <typename Scalar, typename Derived>
+auto smoothObstaclePotential(const Eigen::ArrayBase<Derived>& r, Scalar r_obs, Scalar band) {
+  const auto u = ((r_obs - r) / band).max(Scalar(0)).min(Scalar(1)).eval();
+  const auto u2 = (u * u).eval();
+  const auto H1 = (u2 * u - Scalar(0.5) * u2 * u2).eval();                      // int_0^u h
+  const auto H2 = (Scalar(0.75) * u2 * u2 - Scalar(0.4) * u2 * u2 * u).eval();  // int_0^u u h
+  const Scalar inner = r_obs - band;  // below it the weight is 1: Phi grows as -r^2 / 2
+  const auto rin = r.min(inner).eval();
+  return (band * (r_obs * H1 - band * H2) + Scalar(0.5) * (inner * inner - rin * rin)).eval();
+}
+
+/// Potential of one joint-limit side at depth u = (edge distance) / margin,
+/// per unit K_lim W_lim margin^2: int_0^u x h(x) dx, continued as x for x > 1.
+template <typename Derived>
+auto limitPotential(const Eigen::ArrayBase<Derived>& u) {
+  using Scalar = typename Derived::Scalar;
+  const auto c = u.max(Scalar(0)).min(Scalar(1)).eval();
+  const auto c2 = (c * c).eval();
+  const auto over = u.max(Scalar(1)).eval();
+  return (Scalar(0.75) * c2 * c2 - Scalar(0.4) * c2 * c2 * c +
+          Scalar(0.5) * (over * over - Scalar(1)))
+      .eval();
+}
+
+/// P(q) for the POIs from first_poi on; the transport term only when
+/// with_transport (LocalOptim). `pe` = gainWeightedParams, ws prepared with it.
+/// Overwrites ws.kin and ws.b_T_obj.
+template <typename Scalar, typename Model>
+Scalar potential(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& pe,
+                 PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q,
+                 const Transform<Scalar>& b_T_goal, int first_poi, bool with_transport) {
+  using SlotArray = typename PlannerWorkspace<Scalar, Model>::SlotArray;
+  forwardKinematics(ws.kin, q);
+  ws.b_T_obj = ws.kin.tcp * robot.ee_T_obj;
+  Scalar P = Scalar(0);
+  if (with_transport) {
+    const Vec6<Scalar> x = poseError(b_T_goal, ws.b_T_obj);
+    P += Scalar(0.5) * x.dot(pe.W1 * x);
+  }
+  Scalar obs = Scalar(0);
+  for (int j = first_poi; j < kPoiCount; ++j) {
+    const Vec3<Scalar> x = poiAt(ws, j);
+    const SlotArray rx = x.x() - ws.ox;
+    const SlotArray ry = x.y() - ws.oy;
+    const SlotArray rz = x.z() - ws.oz;
+    const SlotArray along = rx * ws.ux + ry * ws.uy + rz * ws.uz;
+    const SlotArray dx = rx - along * ws.ux;
+    const SlotArray dy = ry - along * ws.uy;
+    const SlotArray dz = rz - along * ws.uz;
+    const SlotArray r = (dx * dx + dy * dy + dz * dz).sqrt();
+    obs += (ws.in_use * smoothObstaclePotential(r, pe.r_obs, pe.obstacle_band)).sum();
+  }
+  P += pe.W_obs(0, 0) * obs;
+  const JointVector<Scalar, Model> e = q - pe.q_mpb;
+  P += Scalar(0.5) * e.dot(pe.W3 * e);
+  const Scalar m = pe.limit_margin;
+  const auto u_lo = ((ws.q_lo.array() + m - q.array()) / m).eval();
+  const auto u_hi = ((q.array() - (ws.q_hi.array() - m)) / m).eval();
+  P += pe.W_lim * m * m * (limitPotential(u_lo) + limitPotential(u_hi)).sum();
+  return P;
+}
+
+/// A and b of Eq. (10) at q (LocalOptim: all rows) with the parameters `p`.
+template <typename Scalar, typename Model>
+void localSystem(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p,
+                 PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q,
+                 const Transform<Scalar>& b_T_goal, int& switches) {
+  evaluateKinematics(robot, ws, q);
+  ws.xdot.noalias() = p.K_trp * poseError(b_T_goal, ws.b_T_obj);
+  writeTransportRows(ws);
+  for (int j = 0; j < kPoiCount; ++j) evaluatePoi(p, ws, j, switches);
+  (void)evaluateLimits(p, ws, q);
+  assembleSystem<Scalar, Model, 0>(p, ws, q);
+}
+
+/// The fast LocalOptim (see the header comment). Inputs validated by the caller.
+template <typename Scalar, typename Model>
+Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
+                      PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q_now,
+                      const Transform<Scalar>& w_T_goal,
+                      const ObstacleSet<Scalar, kMaxObstacles>& w_obstacles,
+                      LocalResult<Scalar, Model>& out) {
+  constexpr int kDof = Model::kDof;
+  using Joints = JointVector<Scalar, Model>;
+  using MatJ = Eigen::Matrix<Scalar, kDof, kDof>;
+  const Params<Scalar, Model> pe = gainWeightedParams(params);
+  prepare(pe, robot, w_obstacles, ws);
+  const Transform<Scalar> b_T_goal = robot.w_T_b.inverse() * w_T_goal;
+  const Scalar h = fastDifferenceStep<Scalar>();
+  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
+  LocalResult<Scalar, Model> result;
+  Joints q = q_now.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+  int scratch_switches = 0;
+  int it = 0;
+  for (; it < params.fast_iterations; ++it) {
+    localSystem(robot, pe, ws, q, b_T_goal, result.convergence.switches);
+    const Joints b0 = ws.b;
+    MatJ A_e = ws.A;
+    A_e.template triangularView<Eigen::StrictlyUpper>() = A_e.transpose();
+    const Scalar residual = b0.norm();
+    result.convergence.steps += residual > fastTolerance<Scalar>() ? 1 : 0;
+    if (params.early_exit_qdot > Scalar(0) && residual < params.early_exit_qdot) break;
+
+    // -db/dq by forward differences (the Hessian of P); the switch memory is
+    // kept for the iterates.
+    const auto active = ws.was_active;
+    MatJ H;
+    for (int i = 0; i < kDof; ++i) {
+      Joints qi = q;
+      qi(i) += h;
+      localSystem(robot, pe, ws, qi, b_T_goal, scratch_switches);
+      H.col(i) = (b0 - ws.b) / h;
+    }
+    ws.was_active = active;
+    const Joints d_newton = Eigen::PartialPivLU<MatJ>(H).solve(b0);
+    ws.chol.compute(A_e);
+    const Joints d_gauss = ws.chol.solve(b0);
+    // Newton only where it descends on P (grad P = -b).
+    const bool newton_descends = d_newton.allFinite() && b0.dot(d_newton) > Scalar(0);
+
+    const Scalar P0 = potential(robot, pe, ws, q, b_T_goal, 0, true);
+    const Scalar slack = Scalar(16) * eps * std::max(Scalar(1), std::abs(P0));
+    Joints next = q;
+    bool found = false;
+    for (int k = 0; k < 2 * kFastTrials; ++k) {
+      const bool newton = k < kFastTrials;
+      const Joints& d = newton ? d_newton : d_gauss;
+      const Scalar alpha = fastTrialLength<Scalar>(k % kFastTrials);
+      const Joints trial = (q + alpha * d).cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+      const Scalar Pt = potential(robot, pe, ws, trial, b_T_goal, 0, true);
+      const bool ok = !found && (!newton || newton_descends) && std::isfinite(Pt) &&
+                      Pt <= P0 - Scalar(1e-4) * b0.dot(trial - q) + slack;
+      next = ok ? trial : next;
+      result.clamped =
+          result.clamped || (ok && (trial - (q + alpha * d)).cwiseAbs().maxCoeff() > Scalar(0));
+      found = found || ok;
+    }
+    q = next;
+  }
+  // The Euler step at the result, with the original parameters: how far the
+  // paper's loop would still move from here.
+  prepare(params, robot, w_obstacles, ws);
+  localSystem(robot, params, ws, q, b_T_goal, scratch_switches);
+  ws.chol.compute(ws.A);
+  ws.qdot = ws.chol.solve(ws.b);
+  if (!q.allFinite() || !ws.qdot.allFinite()) return Status::kNonFinite;
+  result.limit_active = ws.lim_w.maxCoeff() > Scalar(0) || result.clamped;
+  forwardKinematics(ws.kin, q);
+  result.q_d0 = q;
+  result.w_T_obj_d0 = robot.w_T_b * (ws.kin.tcp * robot.ee_T_obj);
+  result.convergence.last_qdot = ws.qdot.norm();
+  out = result;
+  return Status::kOk;
+}
+
+/// The KKT residual F(q, lambda) of GroupOptim (see the header comment) with
+/// the parameters `p` for Theta and `params` for K_trp and the damping rule.
+/// Leaves Theta in ws.b, Gamma in ws.A, J_obj in ws.J_obj. Returns mu^2.
+template <typename Scalar, typename Model>
+Scalar groupResidual(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p,
+                     const Params<Scalar, Model>& params, PlannerWorkspace<Scalar, Model>& ws,
+                     const JointVector<Scalar, Model>& q, const Vec6<Scalar>& lambda,
+                     const Transform<Scalar>& b_T_obj_d, int& switches,
+                     Eigen::Matrix<Scalar, Model::kDof + 6, 1>& F) {
+  constexpr int kDof = Model::kDof;
+  evaluateKinematics(robot, ws, q);
+  for (int j = kGroupFirstPoi; j < kPoiCount; ++j) evaluatePoi(p, ws, j, switches);
+  (void)evaluateLimits(p, ws, q);
+  assembleSystem<Scalar, Model, kTransportRows + 3 * kGroupFirstPoi>(p, ws, q);
+  ws.xdot.noalias() = params.K_trp * poseError(b_T_obj_d, ws.b_T_obj);
+  Mat6<Scalar> G = Mat6<Scalar>::Zero();
+  addGramLower<Scalar, kDof, 6>(ws.J_obj.transpose(), G);
+  G.template triangularView<Eigen::StrictlyUpper>() = G.transpose();
+  const Scalar mu2 =
+      dampingMuSquared(smallestEigenvalue(G, ws.sigma_vector, true), params.damping_sigma);
+  F.template head<kDof>() = ws.b;
+  F.template head<kDof>().noalias() += ws.J_obj.transpose() * lambda;
+  F.template tail<6>() = ws.xdot - mu2 * lambda;
+  return mu2;
+}
+
+/// The fast GroupOptim (see the header comment). Inputs validated by the caller.
+template <typename Scalar, typename Model>
+Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
+                      PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q_now,
+                      const Transform<Scalar>& w_T_obj_d,
+                      const ObstacleSet<Scalar, kMaxObstacles>& w_obstacles,
+                      GroupResult<Scalar, Model>& out) {
+  constexpr int kDof = Model::kDof;
+  constexpr int kN = kDof + 6;
+  using Joints = JointVector<Scalar, Model>;
+  using VecN = Eigen::Matrix<Scalar, kN, 1>;
+  using MatN = Eigen::Matrix<Scalar, kN, kN>;
+  const Params<Scalar, Model> pe = gainWeightedParams(params);
+  prepare(pe, robot, w_obstacles, ws);
+  const Transform<Scalar> b_T_obj_d = robot.w_T_b.inverse() * w_T_obj_d;
+  const Scalar h = fastDifferenceStep<Scalar>();
+  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
+  GroupResult<Scalar, Model> result;
+  Joints q = q_now.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+  int scratch_switches = 0;
+  VecN F;
+  // lambda of the first coordinated step (Eq. 14, undamped least squares).
+  Vec6<Scalar> lambda = Vec6<Scalar>::Zero();
+  Scalar mu2 = groupResidual(robot, pe, params, ws, q, lambda, b_T_obj_d, scratch_switches, F);
+  Mat6<Scalar> G = ws.J_obj * ws.J_obj.transpose();
+  G.diagonal().array() += mu2 + std::numeric_limits<Scalar>::epsilon() * G.trace();
+  lambda = -G.ldlt().solve(ws.J_obj * ws.b);
+  if (!lambda.allFinite()) lambda.setZero();
+
+  for (int it = 0; it < params.fast_iterations; ++it) {
+    mu2 =
+        groupResidual(robot, pe, params, ws, q, lambda, b_T_obj_d, result.convergence.switches, F);
+    const VecN F0 = F;
+    const Scalar residual = F0.norm();
+    result.convergence.steps += residual > fastTolerance<Scalar>() ? 1 : 0;
+    if (params.early_exit_qdot > Scalar(0) && residual < params.early_exit_qdot) break;
+    MatN JF;
+    JF.template topRightCorner<kDof, 6>() = ws.J_obj.transpose();
+    JF.template bottomRightCorner<6, 6>() = -mu2 * Mat6<Scalar>::Identity();
+    const auto active = ws.was_active;
+    for (int i = 0; i < kDof; ++i) {
+      Joints qi = q;
+      qi(i) += h;
+      (void)groupResidual(robot, pe, params, ws, qi, lambda, b_T_obj_d, scratch_switches, F);
+      JF.template block<kN, 1>(0, i) = (F - F0) / h;
+    }
+    ws.was_active = active;
+    // A trust region on the joints: the Newton step on the KKT system does not
+    // tell minima from other KKT points, so long jumps could land on another
+    // branch of the constraint manifold than the one the Euler flow follows.
+    VecN step = -Eigen::PartialPivLU<MatN>(JF).solve(F0);
+    const Scalar longest = step.template head<kDof>().cwiseAbs().maxCoeff();
+    step *= std::min(Scalar(1), kFastGroupTrustRegion<Scalar> / std::max(longest, eps));
+    const Scalar merit0 = F0.squaredNorm();
+    const Scalar slack = Scalar(64) * std::numeric_limits<Scalar>::epsilon() *
+                         std::numeric_limits<Scalar>::epsilon();
+    Joints next_q = q;
+    Vec6<Scalar> next_lambda = lambda;
+    bool found = false;
+    for (int k = 0; k < kFastTrials; ++k) {
+      const Scalar alpha = fastTrialLength<Scalar>(k);
+      const Joints free = q + alpha * step.template head<kDof>();
+      const Joints trial = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+      const Vec6<Scalar> trial_lambda = lambda + alpha * step.template tail<6>();
+      (void)groupResidual(robot, pe, params, ws, trial, trial_lambda, b_T_obj_d, scratch_switches,
+                          F);
+      const Scalar merit = F.squaredNorm();
+      const bool ok = !found && step.allFinite() && std::isfinite(merit) &&
+                      merit <= (Scalar(1) - Scalar(1e-4) * alpha) * merit0 + slack;
+      next_q = ok ? trial : next_q;
+      next_lambda = ok ? trial_lambda : next_lambda;
+      result.clamped = result.clamped || (ok && (trial - free).cwiseAbs().maxCoeff() > Scalar(0));
+      found = found || ok;
+    }
+    q = next_q;
+    lambda = next_lambda;
+  }
+
+  // The coordinated step of Alg. 2 at the result, with the original
+  // parameters: how far the paper's loop would still move from here.
+  prepare(params, robot, w_obstacles, ws);
+  mu2 = groupResidual(robot, params, params, ws, q, lambda, b_T_obj_d, scratch_switches, F);
+  ws.chol.compute(ws.A);
+  ws.Y = ws.J_obj.transpose();
+  ws.chol.forwardSubstitute(ws.Y);
+  Joints z = ws.b;
+  ws.chol.forwardSubstitute(z);
+  Mat6<Scalar> M = Mat6<Scalar>::Zero();
+  addGramLower<Scalar, kDof, 6>(ws.Y, M);
+  M.diagonal().array() += mu2;
+  ws.chol6.compute(M);
+  const Vec6<Scalar> lambda_step = ws.chol6.solve(ws.xdot - ws.Y.transpose() * z);
+  ws.qdot = z + ws.Y * lambda_step;
+  ws.chol.backSubstitute(ws.qdot);
+  if (!q.allFinite() || !ws.qdot.allFinite()) return Status::kNonFinite;
+  result.damped = mu2 > Scalar(0);
+  result.limit_active = ws.lim_w.maxCoeff() > Scalar(0) || result.clamped;
+  forwardKinematics(ws.kin, q);
+  result.q_d = q;
+  result.w_T_obj = robot.w_T_b * (ws.kin.tcp * robot.ee_T_obj);
+  result.convergence.last_qdot = ws.qdot.norm();
+  out = result;
+  return Status::kOk;
+}
+
+}  // namespace coop::detail

@@ -1,0 +1,187 @@
+// The fast solver (params.solver = kFast) reaches the stationary point of the
+// Euler loops: b = 0 of Eq. (10) for LocalOptim, the KKT conditions of Eq. (11)
+// at zero velocity for GroupOptim, within its iteration cap, on the paper's
+// set-up with one obstacle near a point of interest.
+#include <gtest/gtest.h>
+
+#include "coop/planner.hpp"
+#include "support/paper_scenario.hpp"
+
+namespace coop {
+namespace {
+
+using test::PaperScenario;
+
+struct Case {
+  const char* name;
+  int robot;  ///< the robot whose POI the obstacle is near
+  Poi poi;
+  Vec3<double> offset;
+  /// GroupOptim, per robot: the fast solver meets the KKT conditions (and then
+  /// lands on the 50 s Euler reference). Measured; the misses are listed in
+  /// CONVERGENCE.md (the Newton iteration on the KKT system stalls or finds
+  /// another KKT point of the null-space motion than the Euler flow).
+  bool group_kkt[2];
+  bool group_same_point[2];
+};
+
+const Case kCases[] = {
+    {"elbow r1 +(0.10,0,0.15)", 0, Poi::kElbow, {0.10, 0.0, 0.15}, {true, true}, {false, true}},
+    {"elbow r1 +(0,0.2,0.1)", 0, Poi::kElbow, {0.0, 0.2, 0.1}, {true, true}, {false, true}},
+    {"wrist r1 +(0.05,0,0.10)", 0, Poi::kWrist, {0.05, 0.0, 0.10}, {true, true}, {true, true}},
+    {"wrist r2 +(0,-0.25,0)", 1, Poi::kWrist, {0.0, -0.25, 0.0}, {true, false}, {true, false}},
+    {"gripper r1 +(0,0.2,0.1)", 0, Poi::kGripper, {0.0, 0.2, 0.1}, {false, true}, {false, true}},
+    {"gripper r2 +(0,0,0.25)", 1, Poi::kGripper, {0.0, 0.0, 0.25}, {true, false}, {true, false}},
+};
+
+Params<double> smoothParams(Solver solver, double horizon = 5.0) {
+  Params<double> p;
+  p.obstacle_law = ObstacleLaw::kSmooth;
+  p.solver = solver;
+  p.T_itr = horizon;
+  return p;
+}
+
+ObstacleSet<double> obstacleFor(const PaperScenario<>& s, const Case& c) {
+  ObstacleSet<double> set;
+  EXPECT_EQ(set.push(Obstacle<double>::point(s.poiWorld(c.robot, s.q_ready, c.poi) + c.offset)),
+            Status::kOk);
+  return set;
+}
+
+/// |b| of Eq. (10) at q, with the original parameters.
+double localResidual(const RobotSetup<double>& robot, const Params<double>& p,
+                     const ObstacleSet<double>& obstacles, const Transform<double>& w_T_goal,
+                     const JointVector<double>& q) {
+  PlannerWorkspace<double> ws;
+  detail::prepare(p, robot, obstacles, ws);
+  int switches = 0;
+  detail::localSystem(robot, p, ws, q, robot.w_T_b.inverse() * w_T_goal, switches);
+  return ws.b.norm();
+}
+
+double localPotential(const RobotSetup<double>& robot, const Params<double>& p,
+                      const ObstacleSet<double>& obstacles, const Transform<double>& w_T_goal,
+                      const JointVector<double>& q) {
+  PlannerWorkspace<double> ws;
+  const Params<double> pe = detail::gainWeightedParams(p);
+  detail::prepare(pe, robot, obstacles, ws);
+  return detail::potential(robot, pe, ws, q, robot.w_T_b.inverse() * w_T_goal, 0, true);
+}
+
+/// KKT residual of Eq. (11) at zero velocity, independent of the solver's
+/// multiplier: |Theta - J^T (J J^T)^-1 J Theta| + |K_trp x~| (no damping here).
+double groupResidual(const RobotSetup<double>& robot, const Params<double>& p,
+                     const ObstacleSet<double>& obstacles, const Transform<double>& w_T_obj_d,
+                     const JointVector<double>& q) {
+  PlannerWorkspace<double> ws;
+  detail::prepare(p, robot, obstacles, ws);
+  Eigen::Matrix<double, 13, 1> F;
+  const Vec6<double> zero = Vec6<double>::Zero();
+  int switches = 0;
+  const double mu2 = detail::groupResidual(robot, p, p, ws, q, zero,
+                                           robot.w_T_b.inverse() * w_T_obj_d, switches, F);
+  EXPECT_EQ(mu2, 0.0);
+  const Jacobian<double> J = ws.J_obj;
+  const JointVector<double> theta = ws.b;
+  const Vec6<double> lambda = -(J * J.transpose()).ldlt().solve(J * theta);
+  return (theta + J.transpose() * lambda).norm() + ws.xdot.norm();
+}
+
+TEST(FastSolver, LocalOptimReachesBEqualsZeroBelowTheStartPotentialAndMatchesTheLongEulerRun) {
+  PaperScenario<> s;
+  const Params<double> fast = smoothParams(Solver::kFast);
+  const Params<double> euler50 = smoothParams(Solver::kEuler, 50.0);
+  PlannerWorkspace<double> ws;
+  int compared = 0;
+  for (const Case& c : kCases) {
+    const ObstacleSet<double> obstacles = obstacleFor(s, c);
+    for (int r = 0; r < 2; ++r) {
+      SCOPED_TRACE(std::string(c.name) + " robot " + std::to_string(r + 1));
+      const RobotSetup<double>& robot = s.robots[std::size_t(r)];
+      LocalResult<double> f;
+      LocalResult<double> e;
+      ASSERT_EQ(localOptim(robot, fast, ws, s.q_ready, s.w_T_obj, obstacles, f), Status::kOk);
+      ASSERT_EQ(localOptim(robot, euler50, ws, s.q_ready, s.w_T_obj, obstacles, e), Status::kOk);
+      EXPECT_LE(f.convergence.steps, fast.fast_iterations);
+      EXPECT_LT(localResidual(robot, fast, obstacles, s.w_T_obj, f.q_d0), 1e-8);
+      EXPECT_LT(f.convergence.last_qdot, 1e-8);
+      EXPECT_LE(localPotential(robot, fast, obstacles, s.w_T_obj, f.q_d0),
+                localPotential(robot, fast, obstacles, s.w_T_obj, s.q_ready) + 1e-12);
+      if (e.convergence.last_qdot < 1e-8) {
+        EXPECT_LT((f.q_d0 - e.q_d0).cwiseAbs().maxCoeff(), 1e-4);
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GE(compared, 10);  // 11 of the 12 long Euler runs have converged (measured)
+}
+
+TEST(FastSolver, GroupOptimMeetsTheKktConditionsAndMatchesTheLongEulerRun) {
+  PaperScenario<> s;
+  const Params<double> fast = smoothParams(Solver::kFast);
+  const Params<double> euler50 = smoothParams(Solver::kEuler, 50.0);
+  PlannerWorkspace<double> ws;
+  int met = 0;
+  for (const Case& c : kCases) {
+    const ObstacleSet<double> obstacles = obstacleFor(s, c);
+    // The agreement of the long Euler run, so that both solvers plan under it.
+    PoseSet<double, kMaxRobots> proposals;
+    for (int r = 0; r < 2; ++r) {
+      LocalResult<double> e;
+      ASSERT_EQ(
+          localOptim(s.robots[std::size_t(r)], euler50, ws, s.q_ready, s.w_T_obj, obstacles, e),
+          Status::kOk);
+      ASSERT_EQ(proposals.push(e.w_T_obj_d0), Status::kOk);
+    }
+    Transform<double> agreed;
+    ASSERT_EQ(agreeOnObjectPose(proposals, agreed), Status::kOk);
+    for (int r = 0; r < 2; ++r) {
+      SCOPED_TRACE(std::string(c.name) + " robot " + std::to_string(r + 1));
+      const RobotSetup<double>& robot = s.robots[std::size_t(r)];
+      GroupResult<double> f;
+      GroupResult<double> e;
+      ASSERT_EQ(groupOptim(robot, fast, ws, s.q_ready, agreed, obstacles, f), Status::kOk);
+      ASSERT_EQ(groupOptim(robot, euler50, ws, s.q_ready, agreed, obstacles, e), Status::kOk);
+      const double kkt = groupResidual(robot, fast, obstacles, agreed, f.q_d);
+      std::printf("%-26s robot %d: KKT residual %.3g, |q_fast - q_euler50| %.3g rad\n", c.name,
+                  r + 1, kkt, (f.q_d - e.q_d).cwiseAbs().maxCoeff());
+      if (c.group_kkt[r]) {
+        EXPECT_LT(kkt, 1e-8);
+        EXPECT_LT(f.convergence.last_qdot, 1e-8);
+        ++met;
+      }
+      if (c.group_same_point[r]) {
+        ASSERT_LT(e.convergence.last_qdot, 1e-8);
+        EXPECT_LT((f.q_d - e.q_d).cwiseAbs().maxCoeff(), 1e-4);
+      }
+    }
+  }
+  EXPECT_GE(met, 9);
+}
+
+TEST(FastSolver, NeedsTheSmoothLawAndABoundedIterationCount) {
+  PaperScenario<> s;
+  PlannerWorkspace<double> ws;
+  ObstacleSet<double> none;
+  LocalResult<double> out;
+  Params<double> p = smoothParams(Solver::kFast);
+  p.obstacle_law = ObstacleLaw::kPaper;  // no continuous gradient: no potential to minimise
+  EXPECT_EQ(localOptim(s.robots[0], p, ws, s.q_ready, s.w_T_obj, none, out),
+            Status::kInvalidArgument);
+  p = smoothParams(Solver::kFast);
+  p.fast_iterations = kMaxFastIterations + 1;
+  EXPECT_EQ(localOptim(s.robots[0], p, ws, s.q_ready, s.w_T_obj, none, out),
+            Status::kInvalidArgument);
+  p = smoothParams(Solver::kFast);
+  p.solver = static_cast<Solver>(7);
+  EXPECT_EQ(localOptim(s.robots[0], p, ws, s.q_ready, s.w_T_obj, none, out),
+            Status::kInvalidArgument);
+  p = smoothParams(Solver::kFast);
+  ASSERT_EQ(localOptim(s.robots[0], p, ws, s.q_ready, s.w_T_obj, none, out), Status::kOk);
+  EXPECT_LT((out.q_d0 - p.q_mpb).norm(), 1e-12);  // already stationary at the ready pose
+  EXPECT_EQ(out.convergence.steps, 0);
+}
+
+}  // namespace
+}  // namespace coop

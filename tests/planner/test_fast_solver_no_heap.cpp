@@ -1,0 +1,59 @@
+// The fast solver (LocalOptim and GroupOptim, solver = kFast) never touches the heap: an allocation
+// counter sees none and Eigen's runtime no-malloc guard (live: built without
+// NDEBUG) stays silent, after one warm-up call.
+#include <gtest/gtest.h>
+
+#include "coop/planner.hpp"
+#include "support/allocation_counter.hpp"
+#include "support/paper_scenario.hpp"
+
+namespace coop {
+namespace {
+
+#ifdef NDEBUG
+#error "this test needs Eigen's asserts: build it without NDEBUG"
+#endif
+
+template <typename Scalar>
+void expectNoAllocations() {
+  test::PaperScenario<Scalar> s;
+  Params<Scalar> params;
+  params.obstacle_law = ObstacleLaw::kSmooth;
+  params.solver = Solver::kFast;
+  PlannerWorkspace<Scalar> ws;
+  ObstacleSet<Scalar> obstacles;
+  (void)obstacles.push(Obstacle<Scalar>::point(s.poiWorld(0, s.q_ready, Poi::kElbow) +
+                                               Vec3<Scalar>(Scalar(0.1), Scalar(0), Scalar(0.1))));
+  (void)obstacles.push(
+      Obstacle<Scalar>::line(s.poiWorld(0, s.q_ready, Poi::kWrist), Vec3<Scalar>::UnitY()));
+  LocalResult<Scalar> l0;
+  LocalResult<Scalar> l1;
+  GroupResult<Scalar> g0;
+  Transform<Scalar> agreed;
+  auto cycle = [&]() {
+    EXPECT_EQ(localOptim(s.robots[0], params, ws, s.q_ready, s.w_T_obj, obstacles, l0),
+              Status::kOk);
+    EXPECT_EQ(localOptim(s.robots[1], params, ws, s.q_ready, s.w_T_obj, obstacles, l1),
+              Status::kOk);
+    PoseSet<Scalar, kMaxRobots> proposals;
+    EXPECT_EQ(proposals.push(l0.w_T_obj_d0), Status::kOk);
+    EXPECT_EQ(proposals.push(l1.w_T_obj_d0), Status::kOk);
+    EXPECT_EQ(agreeOnObjectPose(proposals, agreed), Status::kOk);
+    EXPECT_EQ(groupOptim(s.robots[0], params, ws, s.q_ready, agreed, obstacles, g0), Status::kOk);
+  };
+  cycle();  // warm-up
+  Eigen::internal::set_is_malloc_allowed(false);
+  test::AllocationScope scope;
+  cycle();
+  const std::size_t allocations = scope.count();
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_TRUE(g0.q_d.allFinite());  // NaN-initialised scratch would show up here
+  EXPECT_TRUE(l0.q_d0.allFinite());
+}
+
+TEST(FastSolverNoHeap, DoubleCycleMakesNoAllocation) { expectNoAllocations<double>(); }
+TEST(FastSolverNoHeap, FloatCycleMakesNoAllocation) { expectNoAllocations<float>(); }
+
+}  // namespace
+}  // namespace coop
