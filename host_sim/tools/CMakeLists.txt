@@ -6,5 +6,9 @@ add_library(coop_scenario_json STATIC scenario_json.cpp json_path_parser.cpp)
 target_include_directories(coop_scenario_json PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(coop_scenario_json PUBLIC coop::firmware nlohmann_json::nlohmann_json coop::settings)
 
+
 add_executable(coop-plan coop_plan.cpp)
 target_link_libraries(coop-plan PRIVATE coop_scenario_json coop::settings)
+# Convergence figures of the planner (CONVERGENCE.md): paper vs smooth law, fast vs Euler.
+add_executable(coop-convergence coop_convergence.cpp)
+target_link_libraries(coop-convergence PRIVATE coop::firmware coop::settings)
