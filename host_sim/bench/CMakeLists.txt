@@ -13,7 +13,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(coop_bench_scenarios STATIC scenarios.cpp)
 target_include_directories(coop_bench_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(coop_bench_scenarios PUBLIC coop::firmware coop::settings)
+target_link_libraries(coop_bench_scenarios PUBLIC coop::planner coop::settings)
 
 add_library(coop_bench_peers STATIC kdl_planner.cpp potential.cpp nlopt_peer.cpp)
 target_include_directories(coop_bench_peers PUBLIC ${PROJECT_SOURCE_DIR}/tests)

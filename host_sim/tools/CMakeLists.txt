@@ -4,11 +4,11 @@ target_link_libraries(coop-kin PRIVATE coop::kinematics coop::settings)
 find_package(nlohmann_json 3 REQUIRED)
 add_library(coop_scenario_json STATIC scenario_json.cpp json_path_parser.cpp)
 target_include_directories(coop_scenario_json PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(coop_scenario_json PUBLIC coop::firmware nlohmann_json::nlohmann_json coop::settings)
+target_link_libraries(coop_scenario_json PUBLIC coop::planner nlohmann_json::nlohmann_json coop::settings)
 
 
 add_executable(coop-plan coop_plan.cpp)
 target_link_libraries(coop-plan PRIVATE coop_scenario_json coop::settings)
 # Convergence figures of the planner (CONVERGENCE.md): paper vs smooth law, fast vs Euler.
 add_executable(coop-convergence coop_convergence.cpp)
-target_link_libraries(coop-convergence PRIVATE coop::firmware coop::settings)
+target_link_libraries(coop-convergence PRIVATE coop::planner coop::settings)

@@ -1,28 +1,29 @@
-coop_add_test(test_local_optim test_local_optim.cpp LIBS coop::firmware)
-coop_add_test(test_group_optim test_group_optim.cpp LIBS coop::firmware)
-coop_add_test(test_planner_inputs test_planner_inputs.cpp LIBS coop::firmware)
-coop_add_test(test_reference_interpolator test_reference_interpolator.cpp LIBS coop::firmware)
-coop_add_test(test_joint_pd test_joint_pd.cpp LIBS coop::firmware)
+coop_add_test(test_local_optim test_local_optim.cpp LIBS coop::planner)
+coop_add_test(test_group_optim test_group_optim.cpp LIBS coop::planner)
+coop_add_test(test_planner_inputs test_planner_inputs.cpp LIBS coop::planner)
+coop_add_test(test_reference_interpolator test_reference_interpolator.cpp LIBS coop::planner)
+coop_add_test(test_joint_pd test_joint_pd.cpp LIBS coop::planner)
 
 # No heap, with Eigen's runtime guard live (no NDEBUG) and NaN-initialised matrices.
 coop_add_test(test_planner_no_heap test_planner_no_heap.cpp LIBS coop::firmware)
 target_compile_definitions(test_planner_no_heap PRIVATE EIGEN_RUNTIME_NO_MALLOC
                                                         EIGEN_INITIALIZE_MATRICES_BY_NAN)
-target_compile_options(test_planner_no_heap PRIVATE -UNDEBUG)
+# -O1: the proof does not depend on optimisation, and -O3 of the guarded planner takes minutes.
+target_compile_options(test_planner_no_heap PRIVATE -UNDEBUG -O1)
 
 # Convergence (issue 8): the smooth law's continuity and the fast solver.
-coop_add_test(test_smooth_law test_smooth_law.cpp LIBS coop::firmware)
-coop_add_test(test_fast_solver test_fast_solver.cpp LIBS coop::firmware)
+coop_add_test(test_smooth_law test_smooth_law.cpp LIBS coop::planner)
+coop_add_test(test_fast_solver test_fast_solver.cpp LIBS coop::planner)
 coop_add_test(test_fast_solver_no_heap test_fast_solver_no_heap.cpp LIBS coop::firmware)
 target_compile_definitions(test_fast_solver_no_heap PRIVATE EIGEN_RUNTIME_NO_MALLOC
                                                             EIGEN_INITIALIZE_MATRICES_BY_NAN)
-target_compile_options(test_fast_solver_no_heap PRIVATE -UNDEBUG)
+target_compile_options(test_fast_solver_no_heap PRIVATE -UNDEBUG -O1)
 
 # The fast solver's worst-case instruction count, printed by callgrind (Release only:
 # the count is meaningless in a sanitizer build).
 find_program(COOP_VALGRIND valgrind)
 add_executable(fast_solver_instructions fast_solver_instructions.cpp)
-target_link_libraries(fast_solver_instructions PRIVATE coop::firmware coop::settings)
+target_link_libraries(fast_solver_instructions PRIVATE coop::planner coop::settings)
 if(COOP_VALGRIND AND NOT COOP_SANITIZE)
   add_test(NAME fast_solver_instructions
            COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:fast_solver_instructions>

@@ -3,7 +3,7 @@ if(NOT TARGET coop-plan)
   return()
 endif()
 find_package(nlohmann_json 3 REQUIRED)
-coop_add_test(test_coop_plan test_coop_plan.cpp LIBS nlohmann_json::nlohmann_json coop::firmware)
+coop_add_test(test_coop_plan test_coop_plan.cpp LIBS nlohmann_json::nlohmann_json coop::planner)
 target_compile_definitions(test_coop_plan PRIVATE
   COOP_PLAN_BIN="$<TARGET_FILE:coop-plan>"
   COOP_KIN_BIN="$<TARGET_FILE:coop-kin>"

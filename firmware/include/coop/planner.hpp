@@ -2,6 +2,7 @@
 // Umbrella header of the heap-free planner (firmware/).
 #include "coop/planner/agreement.hpp"
 #include "coop/planner/group_optim.hpp"
+#include "coop/planner/instances.hpp"
 #include "coop/planner/joint_pd.hpp"
 #include "coop/planner/local_optim.hpp"
 #include "coop/planner/obstacles.hpp"

@@ -9,7 +9,7 @@ add_library(coop_linux STATIC
   src/udp_transport.cpp)
 add_library(coop::linux ALIAS coop_linux)
 target_include_directories(coop_linux PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(coop_linux PUBLIC coop::firmware PkgConfig::SODIUM PRIVATE coop::settings)
+target_link_libraries(coop_linux PUBLIC coop::planner PkgConfig::SODIUM PRIVATE coop::settings)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/coop_robot.cpp)
   add_executable(coop-robot coop_robot.cpp)

@@ -1,0 +1,6 @@
+// The planner's explicit instantiations in double (see coop/planner/instances.hpp).
+#include "coop/planner/instances.hpp"
+
+namespace coop {
+COOP_PLANNER_INSTANCES(, double, PandaModel)
+}  // namespace coop

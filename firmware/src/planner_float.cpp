@@ -1,0 +1,6 @@
+// The planner's explicit instantiations in float (see coop/planner/instances.hpp).
+#include "coop/planner/instances.hpp"
+
+namespace coop {
+COOP_PLANNER_INSTANCES(, float, PandaModel)
+}  // namespace coop
