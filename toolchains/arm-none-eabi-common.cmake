@@ -21,7 +21,10 @@ set(CMAKE_ASM_FLAGS_INIT "${COOP_CPU_FLAGS} -mthumb")
 # -O2, not -O3: -O3's unrolling makes the M7 planner image ~81 KB (over the
 # 64 KiB flash budget) for 1.17x fewer instructions; at -O2 it is ~61 KB.
 # (CMake appends its own "-O3 -DNDEBUG" to *_RELEASE_INIT, so set the cache entry.)
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags for Release builds")
+if(NOT DEFINED COOP_BARE_METAL_OPT)
+  set(COOP_BARE_METAL_OPT -O2)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "${COOP_BARE_METAL_OPT} -DNDEBUG" CACHE STRING "Flags for Release builds")
 set(CMAKE_EXE_LINKER_FLAGS_INIT "${COOP_CPU_FLAGS} -mthumb -nostartfiles -Wl,--gc-sections")
 
 set(CMAKE_FIND_ROOT_PATH /usr/lib/arm-none-eabi)

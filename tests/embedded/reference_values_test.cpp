@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -19,11 +20,15 @@
 namespace {
 
 #ifdef COOP_CROSS_TARGET
-// DESIGN/issue 6: double targets reproduce the host to 1e-9 (rad, m).
+// DESIGN/issue 6: double targets reproduce the host to 1e-9 (rad, m), float
+// targets to 1e-3 rad.
 constexpr double kTolerance = 1e-9;
+constexpr double kFloatTolerance = 1e-3;
 #else
-// The host generated the header: only the last printed digit may differ.
+// The host generated the header: only the last printed digit may differ, and
+// a float build at another optimisation level only in float rounding.
 constexpr double kTolerance = 1e-15;
+constexpr double kFloatTolerance = 1e-6;
 #endif
 
 TEST(ReferenceValues, KinematicsSampleMatchesTheHostComputation) {
@@ -48,10 +53,12 @@ struct NoProbe {
 
 class CycleReference : public ::testing::TestWithParam<std::size_t> {};
 
-TEST_P(CycleReference, CoordinatedCycleMatchesTheHostComputation) {
-  const std::size_t index = GetParam();
+template <typename Scalar>
+void expectCycleMatches(std::size_t index,
+                        const std::array<double, coop::targets::cycleValueCount()>& expected,
+                        double tolerance, const char* label) {
   const coop::targets::CycleScenario scenario = coop::targets::kAllCycleScenarios[index];
-  auto state = std::make_unique<coop::targets::CycleState<double>>();
+  auto state = std::make_unique<coop::targets::CycleState<Scalar>>();
   coop::targets::prepareCycle(scenario, *state);
   NoProbe probe;
   const coop::targets::CycleStatus st = coop::targets::runCycle(*state, probe);
@@ -60,13 +67,21 @@ TEST_P(CycleReference, CoordinatedCycleMatchesTheHostComputation) {
   constexpr std::size_t kValues = coop::targets::cycleValueCount();
   double values[kValues];
   coop::targets::flattenCycle(*state, values);
-  const auto& expected = coop::targets::reference::kCycleValues[index];
-  ASSERT_EQ(expected.size(), kValues)
-      << "regenerate reference_values.hpp with coop-reference-values";
   const double diff = coop::targets::maxAbsDifference(values, expected.data(), kValues);
-  std::printf("cycle %s: max |this build - host reference| = %.3g\n",
-              coop::targets::toString(scenario), diff);
-  EXPECT_LE(diff, kTolerance) << "regenerate reference_values.hpp with coop-reference-values";
+  std::printf("cycle %s (%s): max |this build - host reference| = %.3g\n",
+              coop::targets::toString(scenario), label, diff);
+  EXPECT_LE(diff, tolerance) << "regenerate reference_values.hpp with coop-reference-values";
+}
+
+TEST_P(CycleReference, CoordinatedCycleMatchesTheHostComputation) {
+  expectCycleMatches<double>(GetParam(), coop::targets::reference::kCycleValues[GetParam()],
+                             kTolerance, "double");
+}
+
+// The float planner (the M4F's) against the host's float run.
+TEST_P(CycleReference, FloatCycleMatchesTheHostFloatComputation) {
+  expectCycleMatches<float>(GetParam(), coop::targets::reference::kCycleValuesFloat[GetParam()],
+                            kFloatTolerance, "float");
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, CycleReference,

@@ -13,6 +13,14 @@
 
 #include "coop/kinematics/types.hpp"
 
+// Full unrolling of the fixed-size loops (fewer instructions, more code).
+// Flash-constrained builds define COOP_PLANNER_COMPACT to keep GCC's choice.
+#if defined(COOP_PLANNER_COMPACT)
+#define COOP_UNROLL
+#else
+#define COOP_UNROLL _Pragma("GCC unroll 8")
+#endif
+
 namespace coop {
 
 /// A = L L^T for a symmetric positive definite N x N matrix (only its lower
@@ -25,18 +33,18 @@ class FixedCholesky {
   using Vector = Eigen::Matrix<Scalar, N, 1>;
 
   void compute(const Matrix& A) {
-#pragma GCC unroll 8
+COOP_UNROLL
     for (int j = 0; j < N; ++j) {
       Scalar d = A(j, j);
-#pragma GCC unroll 8
+COOP_UNROLL
       for (int k = 0; k < j; ++k) d -= L_(j, k) * L_(j, k);
       d = std::sqrt(std::max(d, std::numeric_limits<Scalar>::min()));
       L_(j, j) = d;
       inv_diag_(j) = Scalar(1) / d;
-#pragma GCC unroll 8
+COOP_UNROLL
       for (int i = j + 1; i < N; ++i) {
         Scalar s = A(i, j);
-#pragma GCC unroll 8
+COOP_UNROLL
         for (int k = 0; k < j; ++k) s -= L_(i, k) * L_(j, k);
         L_(i, j) = s * inv_diag_(j);
       }
@@ -47,12 +55,12 @@ class FixedCholesky {
   template <int Cols>
   void forwardSubstitute(Eigen::Matrix<Scalar, N, Cols>& x) const {
     static_assert(Cols > 0, "a fixed number of right-hand sides");
-#pragma GCC unroll 8
+COOP_UNROLL
     for (int c = 0; c < Cols; ++c) {
-#pragma GCC unroll 8
+COOP_UNROLL
       for (int i = 0; i < N; ++i) {
         Scalar s = x(i, c);
-#pragma GCC unroll 8
+COOP_UNROLL
         for (int k = 0; k < i; ++k) s -= L_(i, k) * x(k, c);
         x(i, c) = s * inv_diag_(i);
       }
@@ -61,10 +69,10 @@ class FixedCholesky {
 
   /// x := L^-T x.
   void backSubstitute(Vector& x) const {
-#pragma GCC unroll 8
+COOP_UNROLL
     for (int i = N - 1; i >= 0; --i) {
       Scalar s = x(i);
-#pragma GCC unroll 8
+COOP_UNROLL
       for (int k = i + 1; k < N; ++k) s -= L_(k, i) * x(k);
       x(i) = s * inv_diag_(i);
     }
@@ -91,9 +99,9 @@ template <typename Scalar, int M, int N, typename RDerived, typename HDerived>
 void addGramLower(const Eigen::MatrixBase<RDerived>& R, Eigen::MatrixBase<HDerived>& H) {
   static_assert(RDerived::RowsAtCompileTime == M && RDerived::ColsAtCompileTime == N, "block size");
   const Eigen::Matrix<Scalar, M, N> B = R;
-#pragma GCC unroll 8
+COOP_UNROLL
   for (int c = 0; c < N; ++c) {
-#pragma GCC unroll 8
+COOP_UNROLL
     for (int r = c; r < N; ++r) H(r, c) += B.col(r).dot(B.col(c));
   }
 }
