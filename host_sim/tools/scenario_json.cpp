@@ -108,6 +108,35 @@ void parseParams(const json& p, Params<double>& out) {
       fail(at("obstacle_law"), "expected \"paper\" or \"smooth\"");
     }
   }
+  if (has("solver")) {
+    const json& solver = p["solver"];
+    if (solver == "euler") {
+      out.solver = Solver::kEuler;
+    } else if (solver == "fast") {
+      out.solver = Solver::kFast;
+    } else {
+      fail(at("solver"), "expected \"euler\" or \"fast\"");
+    }
+  }
+  if (has("fast_iterations")) {
+    const json& n = p["fast_iterations"];
+    if (!n.is_number_integer() || n.get<long long>() < 1 ||
+        n.get<long long>() > kMaxFastIterations) {
+      fail(at("fast_iterations"),
+           "expected an integer from 1 to " + std::to_string(kMaxFastIterations));
+    }
+    out.fast_iterations = n.get<int>();
+  }
+  // The fast solver minimises the smooth law's potential (fastSolverApplies):
+  // say which field is in the way rather than "rejected by the planner".
+  if (out.solver == Solver::kFast && out.obstacle_law != ObstacleLaw::kSmooth) {
+    fail(at("solver"), "\"fast\" needs \"obstacle_law\": \"smooth\"");
+  }
+  if (out.solver == Solver::kFast && !fastSolverApplies(out)) {
+    fail(at("solver"),
+         "\"fast\" needs scalar-like gains (W1 K_trp, W_obs K_obs, W3 K_mpb symmetric, "
+         "W_obs K_obs a multiple of the identity)");
+  }
   const Status s = validateParams(out);
   if (s != Status::kOk)
     fail("params", std::string("rejected by the planner (") + toString(s) + ")");

@@ -17,21 +17,15 @@ struct Case {
   int robot;  ///< the robot whose POI the obstacle is near
   Poi poi;
   Vec3<double> offset;
-  /// GroupOptim, per robot: the fast solver meets the KKT conditions (and then
-  /// lands on the 50 s Euler reference). Measured; the misses are listed in
-  /// CONVERGENCE.md (the Newton iteration on the KKT system stalls or finds
-  /// another KKT point of the null-space motion than the Euler flow).
-  bool group_kkt[2];
-  bool group_same_point[2];
 };
 
 const Case kCases[] = {
-    {"elbow r1 +(0.10,0,0.15)", 0, Poi::kElbow, {0.10, 0.0, 0.15}, {true, true}, {false, true}},
-    {"elbow r1 +(0,0.2,0.1)", 0, Poi::kElbow, {0.0, 0.2, 0.1}, {true, true}, {false, true}},
-    {"wrist r1 +(0.05,0,0.10)", 0, Poi::kWrist, {0.05, 0.0, 0.10}, {true, true}, {true, true}},
-    {"wrist r2 +(0,-0.25,0)", 1, Poi::kWrist, {0.0, -0.25, 0.0}, {true, false}, {true, false}},
-    {"gripper r1 +(0,0.2,0.1)", 0, Poi::kGripper, {0.0, 0.2, 0.1}, {false, true}, {false, true}},
-    {"gripper r2 +(0,0,0.25)", 1, Poi::kGripper, {0.0, 0.0, 0.25}, {true, false}, {true, false}},
+    {"elbow r1 +(0.10,0,0.15)", 0, Poi::kElbow, {0.10, 0.0, 0.15}},
+    {"elbow r1 +(0,0.2,0.1)", 0, Poi::kElbow, {0.0, 0.2, 0.1}},
+    {"wrist r1 +(0.05,0,0.10)", 0, Poi::kWrist, {0.05, 0.0, 0.10}},
+    {"wrist r2 +(0,-0.25,0)", 1, Poi::kWrist, {0.0, -0.25, 0.0}},
+    {"gripper r1 +(0,0.2,0.1)", 0, Poi::kGripper, {0.0, 0.2, 0.1}},
+    {"gripper r2 +(0,0,0.25)", 1, Poi::kGripper, {0.0, 0.0, 0.25}},
 };
 
 Params<double> smoothParams(Solver solver, double horizon = 5.0) {
@@ -58,6 +52,26 @@ double localResidual(const RobotSetup<double>& robot, const Params<double>& p,
   int switches = 0;
   detail::localSystem(robot, p, ws, q, robot.w_T_b.inverse() * w_T_goal, switches);
   return ws.b.norm();
+}
+
+/// P of the gripper, wrist, elbow, manipulability and limit terms (GroupOptim).
+double groupPotential(const RobotSetup<double>& robot, const Params<double>& p,
+                      const ObstacleSet<double>& obstacles, const JointVector<double>& q) {
+  PlannerWorkspace<double> ws;
+  const Params<double> pe = detail::gainWeightedParams(p);
+  detail::prepare(pe, robot, obstacles, ws);
+  return detail::potential(robot, pe, ws, q, Transform<double>(), kGroupFirstPoi, false);
+}
+
+/// The start moved onto the agreement's constraint (the solver's first iterate).
+JointVector<double> projectedStart(const RobotSetup<double>& robot, const Params<double>& p,
+                                   const ObstacleSet<double>& obstacles,
+                                   const Transform<double>& w_T_obj_d, JointVector<double> q) {
+  PlannerWorkspace<double> ws;
+  detail::prepare(p, robot, obstacles, ws);
+  (void)detail::restoreConstraint(robot, ws, robot.w_T_b.inverse() * w_T_obj_d,
+                                  detail::kFastGroupProjections, q);
+  return q;
 }
 
 double localPotential(const RobotSetup<double>& robot, const Params<double>& p,
@@ -117,12 +131,12 @@ TEST(FastSolver, LocalOptimReachesBEqualsZeroBelowTheStartPotentialAndMatchesThe
   EXPECT_GE(compared, 10);  // 11 of the 12 long Euler runs have converged (measured)
 }
 
-TEST(FastSolver, GroupOptimMeetsTheKktConditionsAndMatchesTheLongEulerRun) {
+TEST(FastSolver, GroupOptimMeetsTheKktConditionsBelowTheStartPotentialAndMatchesTheLongEulerRun) {
   PaperScenario<> s;
   const Params<double> fast = smoothParams(Solver::kFast);
   const Params<double> euler50 = smoothParams(Solver::kEuler, 50.0);
   PlannerWorkspace<double> ws;
-  int met = 0;
+  int compared = 0;
   for (const Case& c : kCases) {
     const ObstacleSet<double> obstacles = obstacleFor(s, c);
     // The agreement of the long Euler run, so that both solvers plan under it.
@@ -146,18 +160,21 @@ TEST(FastSolver, GroupOptimMeetsTheKktConditionsAndMatchesTheLongEulerRun) {
       const double kkt = groupResidual(robot, fast, obstacles, agreed, f.q_d);
       std::printf("%-26s robot %d: KKT residual %.3g, |q_fast - q_euler50| %.3g rad\n", c.name,
                   r + 1, kkt, (f.q_d - e.q_d).cwiseAbs().maxCoeff());
-      if (c.group_kkt[r]) {
-        EXPECT_LT(kkt, 1e-8);
-        EXPECT_LT(f.convergence.last_qdot, 1e-8);
-        ++met;
-      }
-      if (c.group_same_point[r]) {
-        ASSERT_LT(e.convergence.last_qdot, 1e-8);
+      EXPECT_LE(f.convergence.steps, fast.fast_iterations);
+      EXPECT_LT(kkt, 1e-8);
+      EXPECT_LT(f.convergence.last_qdot, 1e-8);
+      EXPECT_FALSE(f.damped);
+      // The merit: P on the constraint, from the start's projection onto it on.
+      const JointVector<double> start = projectedStart(robot, fast, obstacles, agreed, s.q_ready);
+      EXPECT_LE(groupPotential(robot, fast, obstacles, f.q_d),
+                groupPotential(robot, fast, obstacles, start) + 1e-12);
+      if (e.convergence.last_qdot < 1e-8) {
         EXPECT_LT((f.q_d - e.q_d).cwiseAbs().maxCoeff(), 1e-4);
+        ++compared;
       }
     }
   }
-  EXPECT_GE(met, 9);
+  EXPECT_EQ(compared, 12);  // all 12 long Euler runs have converged (measured)
 }
 
 TEST(FastSolver, NeedsTheSmoothLawAndABoundedIterationCount) {

@@ -118,6 +118,19 @@ TEST(CoopPlan, BadInputGetsAOneLineErrorNamingTheFieldAndExitCode2) {
       {"zero step", [](json& j) { j["params"]["dt_itr"] = 0; }, "params"},
       {"unknown law", [](json& j) { j["params"]["obstacle_law"] = "magic"; },
        "params.obstacle_law"},
+      {"unknown solver", [](json& j) { j["params"]["solver"] = "newton"; }, "params.solver"},
+      {"solver not a string", [](json& j) { j["params"]["solver"] = 1; }, "params.solver"},
+      {"fast solver with the paper law",
+       [](json& j) {
+         j["params"]["solver"] = "fast";
+         j["params"]["obstacle_law"] = "paper";
+       },
+       "params.solver"},
+      {"fast iterations above the cap",
+       [](json& j) { j["params"]["fast_iterations"] = coop::kMaxFastIterations + 1; },
+       "params.fast_iterations"},
+      {"fractional fast iterations", [](json& j) { j["params"]["fast_iterations"] = 2.5; },
+       "params.fast_iterations"},
       {"line without direction",
        [](json& j) {
          j["obstacles"][0]["dir"] = {0, 0, 0};
@@ -138,6 +151,45 @@ TEST(CoopPlan, BadInputGetsAOneLineErrorNamingTheFieldAndExitCode2) {
     EXPECT_TRUE(r.out.empty()) << c.what;
     EXPECT_NE(r.err.find(c.field), std::string::npos) << c.what << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.what << ": " << r.err;
+  }
+}
+
+std::string withParams(const json& extra) {
+  json doc = json::parse(paperScenario());
+  for (const auto& [key, value] : extra.items()) doc["params"][key] = value;
+  return doc.dump();
+}
+
+TEST(CoopPlan, TheEulerSolverIsTheDefault) {
+  const ProcessResult a = runProcess(COOP_PLAN_BIN, paperScenario());
+  const ProcessResult b = runProcess(COOP_PLAN_BIN, withParams({{"solver", "euler"}}));
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_EQ(a.out, b.out);
+}
+
+TEST(CoopPlan, TheFastSolverReachesTheStationaryPointOfTheLongEulerRun) {
+  const ProcessResult fast =
+      runProcess(COOP_PLAN_BIN, withParams({{"obstacle_law", "smooth"}, {"solver", "fast"}}));
+  ASSERT_EQ(fast.code, 0) << fast.err;
+  const ProcessResult euler = runProcess(
+      COOP_PLAN_BIN, withParams({{"obstacle_law", "smooth"}, {"solver", "euler"}, {"T_itr", 50}}));
+  ASSERT_EQ(euler.code, 0) << euler.err;
+  const json f = json::parse(fast.out);
+  const json e = json::parse(euler.out);
+  ASSERT_EQ(f["robots"].size(), 2u);
+  for (std::size_t r = 0; r < 2; ++r) {
+    const json& fr = f["robots"][r];
+    const json& er = e["robots"][r];
+    EXPECT_EQ(fr["status"], "ok");
+    EXPECT_LT(fr["convergence"]["local_qdot"].get<double>(), 1e-8);
+    EXPECT_LT(fr["convergence"]["group_qdot"].get<double>(), 1e-8);
+    // The long Euler run has settled too (measured), so the two agree.
+    ASSERT_LT(er["convergence"]["local_qdot"].get<double>(), 1e-8);
+    ASSERT_LT(er["convergence"]["group_qdot"].get<double>(), 1e-8);
+    for (std::size_t i = 0; i < 7; ++i) {
+      EXPECT_NEAR(fr["q_d0"][i].get<double>(), er["q_d0"][i].get<double>(), 1e-4);
+      EXPECT_NEAR(fr["q_d"][i].get<double>(), er["q_d"][i].get<double>(), 1e-4);
+    }
   }
 }
 

@@ -14,16 +14,11 @@
 // gain, the Gauss-Newton matrix of P), and keeps the first trial step length
 // that decreases P enough (Armijo); trial points are clamped to the position limits.
 //
-// GroupOptim. The constrained Euler loop stops where qdot = Gamma^-1 (Theta +
-// J^T lambda) = 0 with lambda = (M + mu^2 I)^-1 (xdot_d - J Gamma^-1 Theta);
-// substituting gives exactly
-//   F(q, lambda) = [Theta(q) + J(q)^T lambda ; K_trp x~(T_obj_d, T_obj(q)) - mu^2(q) lambda] = 0,
-// the KKT conditions of Eq. (11) at zero velocity (mu = 0 away from
-// singularities: the object sits at T_obj_d and the joint forces balance in the
-// constraint's normal space). Newton steps on (q, lambda) with a line search on |F|^2.
+// GroupOptim: fast_group_solver.hpp (Newton steps along the constraint of
+// Eq. 11). groupResidual below is its KKT residual, shared with the tests.
 //
-// Cost: every iteration evaluates the same terms (1 + kDof finite-difference
-// evaluations, a fixed set of trial points), params.fast_iterations times,
+// Cost (LocalOptim): every iteration evaluates the same terms (1 + kDof
+// finite-difference evaluations, a fixed set of trial points), params.fast_iterations times,
 // so the instruction count does not depend on the input unless early_exit_qdot
 // > 0 stops it (then at the first iterate whose residual |b| or |F| is below it).
 // Results: convergence.steps = iterations whose starting residual was above
@@ -45,10 +40,6 @@ template <typename Scalar>
 constexpr Scalar fastTrialLength(int k) {
   return k == 0 ? Scalar(1) : k == 1 ? Scalar(0.5) : k == 2 ? Scalar(0.25) : Scalar(0.1);
 }
-
-/// Longest joint move of one GroupOptim Newton step [rad].
-template <typename Scalar>
-inline constexpr Scalar kFastGroupTrustRegion = Scalar(0.1);
 
 /// Forward-difference step for Jacobians of the residual [rad].
 template <typename Scalar>
@@ -237,8 +228,10 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   return Status::kOk;
 }
 
-/// The KKT residual F(q, lambda) of GroupOptim (see the header comment) with
-/// the parameters `p` for Theta and `params` for K_trp and the damping rule.
+/// The KKT residual of GroupOptim at (q, lambda),
+///   F = [Theta(q) + J(q)^T lambda ; K_trp x~(T_obj_d, T_obj(q)) - mu^2(q) lambda],
+/// zero exactly where the constrained Euler loop of Alg. 2 stops (qdot = 0),
+/// with the parameters `p` for Theta and `params` for K_trp and the damping rule.
 /// Leaves Theta in ws.b, Gamma in ws.A, J_obj in ws.J_obj. Returns mu^2.
 template <typename Scalar, typename Model>
 Scalar groupResidual(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p,
@@ -261,111 +254,6 @@ Scalar groupResidual(const RobotSetup<Scalar>& robot, const Params<Scalar, Model
   F.template head<kDof>().noalias() += ws.J_obj.transpose() * lambda;
   F.template tail<6>() = ws.xdot - mu2 * lambda;
   return mu2;
-}
-
-/// The fast GroupOptim (see the header comment). Inputs validated by the caller.
-template <typename Scalar, typename Model>
-Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
-                      PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q_now,
-                      const Transform<Scalar>& w_T_obj_d,
-                      const ObstacleSet<Scalar, kMaxObstacles>& w_obstacles,
-                      GroupResult<Scalar, Model>& out) {
-  constexpr int kDof = Model::kDof;
-  constexpr int kN = kDof + 6;
-  using Joints = JointVector<Scalar, Model>;
-  using VecN = Eigen::Matrix<Scalar, kN, 1>;
-  using MatN = Eigen::Matrix<Scalar, kN, kN>;
-  const Params<Scalar, Model> pe = gainWeightedParams(params);
-  prepare(pe, robot, w_obstacles, ws);
-  const Transform<Scalar> b_T_obj_d = robot.w_T_b.inverse() * w_T_obj_d;
-  const Scalar h = fastDifferenceStep<Scalar>();
-  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
-  GroupResult<Scalar, Model> result;
-  Joints q = q_now.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
-  int scratch_switches = 0;
-  VecN F;
-  // lambda of the first coordinated step (Eq. 14, undamped least squares).
-  Vec6<Scalar> lambda = Vec6<Scalar>::Zero();
-  Scalar mu2 = groupResidual(robot, pe, params, ws, q, lambda, b_T_obj_d, scratch_switches, F);
-  Mat6<Scalar> G = ws.J_obj * ws.J_obj.transpose();
-  G.diagonal().array() += mu2 + std::numeric_limits<Scalar>::epsilon() * G.trace();
-  lambda = -G.ldlt().solve(ws.J_obj * ws.b);
-  if (!lambda.allFinite()) lambda.setZero();
-
-  for (int it = 0; it < params.fast_iterations; ++it) {
-    mu2 =
-        groupResidual(robot, pe, params, ws, q, lambda, b_T_obj_d, result.convergence.switches, F);
-    const VecN F0 = F;
-    const Scalar residual = F0.norm();
-    result.convergence.steps += residual > fastTolerance<Scalar>() ? 1 : 0;
-    if (params.early_exit_qdot > Scalar(0) && residual < params.early_exit_qdot) break;
-    MatN JF;
-    JF.template topRightCorner<kDof, 6>() = ws.J_obj.transpose();
-    JF.template bottomRightCorner<6, 6>() = -mu2 * Mat6<Scalar>::Identity();
-    const auto active = ws.was_active;
-    for (int i = 0; i < kDof; ++i) {
-      Joints qi = q;
-      qi(i) += h;
-      (void)groupResidual(robot, pe, params, ws, qi, lambda, b_T_obj_d, scratch_switches, F);
-      JF.template block<kN, 1>(0, i) = (F - F0) / h;
-    }
-    ws.was_active = active;
-    // A trust region on the joints: the Newton step on the KKT system does not
-    // tell minima from other KKT points, so long jumps could land on another
-    // branch of the constraint manifold than the one the Euler flow follows.
-    VecN step = -Eigen::PartialPivLU<MatN>(JF).solve(F0);
-    const Scalar longest = step.template head<kDof>().cwiseAbs().maxCoeff();
-    step *= std::min(Scalar(1), kFastGroupTrustRegion<Scalar> / std::max(longest, eps));
-    const Scalar merit0 = F0.squaredNorm();
-    const Scalar slack = Scalar(64) * std::numeric_limits<Scalar>::epsilon() *
-                         std::numeric_limits<Scalar>::epsilon();
-    Joints next_q = q;
-    Vec6<Scalar> next_lambda = lambda;
-    bool found = false;
-    for (int k = 0; k < kFastTrials; ++k) {
-      const Scalar alpha = fastTrialLength<Scalar>(k);
-      const Joints free = q + alpha * step.template head<kDof>();
-      const Joints trial = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
-      const Vec6<Scalar> trial_lambda = lambda + alpha * step.template tail<6>();
-      (void)groupResidual(robot, pe, params, ws, trial, trial_lambda, b_T_obj_d, scratch_switches,
-                          F);
-      const Scalar merit = F.squaredNorm();
-      const bool ok = !found && step.allFinite() && std::isfinite(merit) &&
-                      merit <= (Scalar(1) - Scalar(1e-4) * alpha) * merit0 + slack;
-      next_q = ok ? trial : next_q;
-      next_lambda = ok ? trial_lambda : next_lambda;
-      result.clamped = result.clamped || (ok && (trial - free).cwiseAbs().maxCoeff() > Scalar(0));
-      found = found || ok;
-    }
-    q = next_q;
-    lambda = next_lambda;
-  }
-
-  // The coordinated step of Alg. 2 at the result, with the original
-  // parameters: how far the paper's loop would still move from here.
-  prepare(params, robot, w_obstacles, ws);
-  mu2 = groupResidual(robot, params, params, ws, q, lambda, b_T_obj_d, scratch_switches, F);
-  ws.chol.compute(ws.A);
-  ws.Y = ws.J_obj.transpose();
-  ws.chol.forwardSubstitute(ws.Y);
-  Joints z = ws.b;
-  ws.chol.forwardSubstitute(z);
-  Mat6<Scalar> M = Mat6<Scalar>::Zero();
-  addGramLower<Scalar, kDof, 6>(ws.Y, M);
-  M.diagonal().array() += mu2;
-  ws.chol6.compute(M);
-  const Vec6<Scalar> lambda_step = ws.chol6.solve(ws.xdot - ws.Y.transpose() * z);
-  ws.qdot = z + ws.Y * lambda_step;
-  ws.chol.backSubstitute(ws.qdot);
-  if (!q.allFinite() || !ws.qdot.allFinite()) return Status::kNonFinite;
-  result.damped = mu2 > Scalar(0);
-  result.limit_active = ws.lim_w.maxCoeff() > Scalar(0) || result.clamped;
-  forwardKinematics(ws.kin, q);
-  result.q_d = q;
-  result.w_T_obj = robot.w_T_b * (ws.kin.tcp * robot.ee_T_obj);
-  result.convergence.last_qdot = ws.qdot.norm();
-  out = result;
-  return Status::kOk;
 }
 
 }  // namespace coop::detail

@@ -8,7 +8,7 @@
 // is left out: its motion is fixed by the agreement).
 
 #include "coop/planner/damping.hpp"
-#include "coop/planner/fast_solver.hpp"
+#include "coop/planner/fast_group_solver.hpp"
 #include "coop/planner/planner_terms.hpp"
 #include "coop/planner/validation.hpp"
 

@@ -1,0 +1,273 @@
+#pragma once
+// The fast GroupOptim (params.solver = kFast): the point where the constrained
+// Euler loop of Alg. 2 stops, found by Newton steps along the constraint.
+//
+// Where that loop stops. qdot = Gamma^-1 (Theta + J^T lambda) = 0 with J qdot =
+// K_trp x~ means x~(T_obj_d, T_obj(q)) = 0 and Theta in the range of J^T: the
+// KKT conditions of Eq. (11) at zero velocity, i.e. of
+//   min P(q)  subject to  x~(T_obj_d, T_obj(q)) = 0,
+// P the smooth law's potential of the gripper, wrist and elbow terms, the
+// manipulability and the joint-limit terms (Theta = -grad P, fast_solver.hpp).
+// For a 7-joint arm the constraint leaves a curve, the arm's self-motion at the
+// agreed object pose. On the curve the Euler flow is a descent of P in the
+// metric Gamma (dP/dt = -qdot^T Gamma qdot): it slides downhill along the curve
+// from where it reaches it and stops at the first local minimum of P it meets.
+//
+// The solver does the same in a few long steps:
+//  0. Approach: where the flow reaches the curve decides on which side of a
+//     hump of P it slides down, and on the way there it also drifts along the
+//     curve. So the solver first runs kFastGroupApproachSteps coarse Euler steps
+//     of Alg. 2 itself (kFastGroupApproachDt each: 1 s of the flow, in which x~
+//     shrinks to 4 % for K_trp = 3). Without them, 7 of 1236 random robots
+//     (none of the paper cases) projected onto the far side of a hump and
+//     found the neighbouring minimum; with them, none.
+//  1. Restoration: Gauss-Newton steps q += J^T (J J^T)^-1 x~ (minimum norm)
+//     put q on the curve (kFastGroupProjections after the approach, then
+//     kFastGroupRestorations after every trial step).
+//  2. Per iteration, at q on the curve: the least-squares multiplier
+//     lambda = -(J J^T)^-1 J Theta, the curve's unit tangent z (null vector of
+//     J), the slope g = dP/ds = -z^T Theta and the curvature c = z^T W z of
+//     the Lagrangian along z (W = -d(Theta + J^T lambda)/dq, central
+//     differences along z: the second derivative of P along the curve). The
+//     step s z is the 1-D Newton step -g / c, or a full trust-region step
+//     downhill where c <= 0, at most kFastGroupTrustRegion rad per joint.
+//  3. Line search: trial points at fractions fastGroupFraction of the step,
+//     each restored onto the curve and its P evaluated; the longest trial that
+//     decreases P enough (Armijo) is taken, but only while P has been falling
+//     along the trials seen so far: a rise between two trials marks a hump of
+//     P on the curve, beyond which the Euler flow would not go.
+// So every accepted iterate is on the curve and P only decreases along them;
+// the result is the local minimum the Euler flow reaches from the same side.
+//
+// Cost: the approach steps, then params.fast_iterations iterations that each
+// evaluate the same terms (the system at q, two difference points, every
+// trial with its restoration), unless early_exit_qdot > 0 stops them.
+// Results: convergence.steps = iterations whose start was not stationary (KKT
+// residual above fastTolerance (1 + |Theta|)), last_qdot = |qdot| of Alg. 2's
+// step at the result with the original parameters. Where the 6x6 inverse is damped (sigma_min(J_obj) <
+// damping_sigma) the Euler loop stops at x~ = mu^2 lambda / K_trp instead;
+// this solver still solves x~ = 0 there (result.damped tells).
+
+#include "coop/planner/damping.hpp"
+#include "coop/planner/fast_solver.hpp"
+#include "coop/planner/planner_terms.hpp"
+
+namespace coop::detail {
+
+/// Coarse Euler steps of Alg. 2 from q_now before the Newton phase, and their
+/// length [s] (the coarse preset's dt_itr: stable for the paper's gains).
+inline constexpr int kFastGroupApproachSteps = 20;
+template <typename Scalar>
+inline constexpr Scalar kFastGroupApproachDt = Scalar(0.05);
+/// Gauss-Newton steps from there onto the constraint before the first iteration.
+inline constexpr int kFastGroupProjections = 6;
+/// Gauss-Newton steps that put every trial point back onto the constraint.
+inline constexpr int kFastGroupRestorations = 4;
+/// Trial step fractions of the line search, increasing.
+inline constexpr int kFastGroupTrials = 4;
+template <typename Scalar>
+constexpr Scalar fastGroupFraction(int k) {
+  return k == 0 ? Scalar(0.1) : k == 1 ? Scalar(0.25) : k == 2 ? Scalar(0.5) : Scalar(1);
+}
+/// Longest joint move of one step along the constraint [rad].
+template <typename Scalar>
+inline constexpr Scalar kFastGroupTrustRegion = Scalar(0.25);
+
+/// Central-difference step along the unit tangent [rad].
+template <typename Scalar>
+Scalar fastCentralStep() {
+  return std::cbrt(std::numeric_limits<Scalar>::epsilon());
+}
+
+/// `iterations` Gauss-Newton steps q += J^T (J J^T)^-1 x~(T_obj_d, T_obj(q)),
+/// clamped to the position limits. Returns true when a clamp engaged.
+/// Overwrites ws.kin, ws.b_T_obj, ws.J_obj and ws.chol6.
+template <typename Scalar, typename Model>
+bool restoreConstraint(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar, Model>& ws,
+                       const Transform<Scalar>& b_T_obj_d, int iterations,
+                       JointVector<Scalar, Model>& q) {
+  constexpr int kDof = Model::kDof;
+  bool clamped = false;
+  for (int i = 0; i < iterations; ++i) {
+    evaluateKinematics(robot, ws, q);
+    const Vec6<Scalar> x = poseError(b_T_obj_d, ws.b_T_obj);
+    Mat6<Scalar> G = Mat6<Scalar>::Zero();
+    addGramLower<Scalar, kDof, 6>(ws.J_obj.transpose(), G);
+    G.diagonal().array() += Scalar(16) * std::numeric_limits<Scalar>::epsilon() * G.trace();
+    ws.chol6.compute(G);
+    const JointVector<Scalar, Model> free = q + ws.J_obj.transpose() * ws.chol6.solve(x);
+    q = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+    clamped = clamped || (q - free).cwiseAbs().maxCoeff() > Scalar(0);
+  }
+  return clamped;
+}
+
+/// One step of Alg. 2's loop at q with the parameters `params`: qdot into
+/// ws.qdot (the same arithmetic as groupOptim's Euler loop, without costs).
+template <typename Scalar, typename Model>
+void coordinatedStep(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
+                     PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q,
+                     const Transform<Scalar>& b_T_obj_d, bool cold, int& switches) {
+  constexpr int kDof = Model::kDof;
+  evaluateKinematics(robot, ws, q);
+  for (int j = kGroupFirstPoi; j < kPoiCount; ++j) evaluatePoi(params, ws, j, switches);
+  (void)evaluateLimits(params, ws, q);
+  assembleSystem<Scalar, Model, kTransportRows + 3 * kGroupFirstPoi>(params, ws, q);
+  ws.xdot.noalias() = params.K_trp * poseError(b_T_obj_d, ws.b_T_obj);
+  ws.chol.compute(ws.A);
+  ws.Y = ws.J_obj.transpose();
+  ws.chol.forwardSubstitute(ws.Y);
+  JointVector<Scalar, Model> z = ws.b;
+  ws.chol.forwardSubstitute(z);
+  Mat6<Scalar> M = Mat6<Scalar>::Zero();
+  addGramLower<Scalar, kDof, 6>(ws.Y, M);
+  const Vec6<Scalar> r = ws.xdot - ws.Y.transpose() * z;
+  Mat6<Scalar> G = Mat6<Scalar>::Zero();
+  addGramLower<Scalar, kDof, 6>(ws.J_obj.transpose(), G);
+  G.template triangularView<Eigen::StrictlyUpper>() = G.transpose();
+  const Scalar mu2 =
+      dampingMuSquared(smallestEigenvalue(G, ws.sigma_vector, cold), params.damping_sigma);
+  M.diagonal().array() += mu2;
+  ws.chol6.compute(M);
+  ws.qdot = z + ws.Y * ws.chol6.solve(r);
+  ws.chol.backSubstitute(ws.qdot);
+}
+
+/// The fast GroupOptim (see the header comment). Inputs validated by the caller.
+template <typename Scalar, typename Model>
+Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
+                      PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q_now,
+                      const Transform<Scalar>& w_T_obj_d,
+                      const ObstacleSet<Scalar, kMaxObstacles>& w_obstacles,
+                      GroupResult<Scalar, Model>& out) {
+  constexpr int kDof = Model::kDof;
+  using Joints = JointVector<Scalar, Model>;
+  using MatJ = Eigen::Matrix<Scalar, kDof, kDof>;
+  using VecN = Eigen::Matrix<Scalar, kDof + 6, 1>;
+  const Params<Scalar, Model> pe = gainWeightedParams(params);
+  prepare(pe, robot, w_obstacles, ws);
+  const Transform<Scalar> b_T_obj_d = robot.w_T_b.inverse() * w_T_obj_d;
+  const Scalar h = fastCentralStep<Scalar>();
+  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
+  const Vec6<Scalar> no_lambda = Vec6<Scalar>::Zero();
+  GroupResult<Scalar, Model> result;
+  int scratch_switches = 0;
+  VecN F;
+
+  Joints q = q_now.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+  // The approach: Alg. 2's own flow, in coarse steps, until it is close to the
+  // constraint (x~ shrinks by (1 - K_trp dt)^n: to 4 % for the paper's gains).
+  prepare(params, robot, w_obstacles, ws);
+  for (int k = 0; k < kFastGroupApproachSteps; ++k) {
+    coordinatedStep(robot, params, ws, q, b_T_obj_d, k == 0, result.convergence.switches);
+    result.clamped = integrateClamped(ws, kFastGroupApproachDt<Scalar>, q) || result.clamped;
+  }
+  prepare(pe, robot, w_obstacles, ws);
+  result.clamped =
+      restoreConstraint(robot, ws, b_T_obj_d, kFastGroupProjections, q) || result.clamped;
+  Scalar P = potential(robot, pe, ws, q, b_T_obj_d, kGroupFirstPoi, false);
+
+  for (int it = 0; it < params.fast_iterations; ++it) {
+    // The terms at q: Theta in ws.b, J_obj, xdot = K_trp x~.
+    (void)groupResidual(robot, pe, params, ws, q, no_lambda, b_T_obj_d, result.convergence.switches,
+                        F);
+    const Joints theta = ws.b;
+    const Jacobian<Scalar, Model> J = ws.J_obj;
+    const Vec6<Scalar> xdot = ws.xdot;
+    // J J^T = L L^T, Y = L^-1 J: lambda = -(J J^T)^-1 J Theta, and the
+    // projector onto the null space of J is I - Y^T Y.
+    Mat6<Scalar> G = Mat6<Scalar>::Zero();
+    addGramLower<Scalar, kDof, 6>(J.transpose(), G);
+    G.diagonal().array() += Scalar(16) * eps * G.trace();
+    ws.chol6.compute(G);
+    Eigen::Matrix<Scalar, 6, kDof> Y = J;
+    ws.chol6.forwardSubstitute(Y);
+    const Vec6<Scalar> lambda = -ws.chol6.solve(J * theta);
+    const Joints force = theta + J.transpose() * lambda;  // -(grad P) along the curve
+    const Scalar residual = std::sqrt(force.squaredNorm() + xdot.squaredNorm());
+    // Stationary to rounding: relative to the size of the forces.
+    const Scalar tolerance = fastTolerance<Scalar>() * (Scalar(1) + theta.norm());
+    result.convergence.steps += residual > tolerance ? 1 : 0;
+    if (params.early_exit_qdot > Scalar(0) && residual < params.early_exit_qdot) break;
+
+    // The tangent: the projector's column with the largest diagonal entry.
+    MatJ N = MatJ::Identity();
+    N.noalias() -= Y.transpose() * Y;
+    int k_max = 0;
+    N.diagonal().maxCoeff(&k_max);
+    Joints z = N.col(k_max);
+    z /= std::max(z.norm(), std::numeric_limits<Scalar>::min());
+
+    // Slope and curvature of P along the curve.
+    const Scalar slope = -z.dot(theta);
+    const auto active = ws.was_active;
+    const Joints q_plus = q + h * z;
+    (void)groupResidual(robot, pe, params, ws, q_plus, lambda, b_T_obj_d, scratch_switches, F);
+    const Joints f_plus = F.template head<kDof>();
+    const Joints q_minus = q - h * z;
+    (void)groupResidual(robot, pe, params, ws, q_minus, lambda, b_T_obj_d, scratch_switches, F);
+    const Joints f_minus = F.template head<kDof>();
+    ws.was_active = active;
+    const Scalar curvature = -z.dot(f_plus - f_minus) / (Scalar(2) * h);
+
+    const Scalar s_max = kFastGroupTrustRegion<Scalar> /
+                         std::max(z.cwiseAbs().maxCoeff(), std::numeric_limits<Scalar>::min());
+    const Scalar downhill = slope > Scalar(0) ? -s_max : s_max;
+    const Scalar newton = -slope / std::max(curvature, std::numeric_limits<Scalar>::min());
+    const Scalar s = curvature > Scalar(0) ? std::min(std::max(newton, -s_max), s_max) : downhill;
+
+    const Scalar slack = Scalar(16) * eps * std::max(Scalar(1), std::abs(P));
+    Scalar previous = P;
+    bool falling = true;
+    Joints next = q;
+    Scalar next_P = P;
+    bool next_clamped = false;
+    for (int k = 0; k < kFastGroupTrials; ++k) {
+      const Scalar alpha = fastGroupFraction<Scalar>(k);
+      const Joints free = q + (alpha * s) * z;
+      Joints trial = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+      bool clamped = (trial - free).cwiseAbs().maxCoeff() > Scalar(0);
+      clamped = restoreConstraint(robot, ws, b_T_obj_d, kFastGroupRestorations, trial) || clamped;
+      const Scalar Pt = potential(robot, pe, ws, trial, b_T_obj_d, kGroupFirstPoi, false);
+      falling = falling && std::isfinite(Pt) && Pt <= previous + slack;
+      const bool ok =
+          falling && trial.allFinite() && Pt <= P + Scalar(1e-4) * alpha * s * slope + slack;
+      next = ok ? trial : next;
+      next_P = ok ? Pt : next_P;
+      next_clamped = ok ? clamped : next_clamped;
+      previous = Pt;
+    }
+    q = next;
+    P = next_P;
+    result.clamped = result.clamped || next_clamped;
+  }
+
+  // The coordinated step of Alg. 2 at the result, with the original
+  // parameters: how far the paper's loop would still move from here.
+  prepare(params, robot, w_obstacles, ws);
+  const Scalar mu2 =
+      groupResidual(robot, params, params, ws, q, no_lambda, b_T_obj_d, scratch_switches, F);
+  ws.chol.compute(ws.A);
+  ws.Y = ws.J_obj.transpose();
+  ws.chol.forwardSubstitute(ws.Y);
+  Joints zt = ws.b;
+  ws.chol.forwardSubstitute(zt);
+  Mat6<Scalar> M = Mat6<Scalar>::Zero();
+  addGramLower<Scalar, kDof, 6>(ws.Y, M);
+  M.diagonal().array() += mu2;
+  ws.chol6.compute(M);
+  const Vec6<Scalar> lambda_step = ws.chol6.solve(ws.xdot - ws.Y.transpose() * zt);
+  ws.qdot = zt + ws.Y * lambda_step;
+  ws.chol.backSubstitute(ws.qdot);
+  if (!q.allFinite() || !ws.qdot.allFinite()) return Status::kNonFinite;
+  result.damped = mu2 > Scalar(0);
+  result.limit_active = ws.lim_w.maxCoeff() > Scalar(0) || result.clamped;
+  forwardKinematics(ws.kin, q);
+  result.q_d = q;
+  result.w_T_obj = robot.w_T_b * (ws.kin.tcp * robot.ee_T_obj);
+  result.convergence.last_qdot = ws.qdot.norm();
+  out = result;
+  return Status::kOk;
+}
+
+}  // namespace coop::detail
