@@ -44,9 +44,10 @@
 // trial with its restoration), unless early_exit_qdot > 0 stops them.
 // Results: convergence.steps = iterations whose start was not stationary (KKT
 // residual above fastTolerance (1 + |Theta|)), last_qdot = |qdot| of Alg. 2's
-// step at the result with the original parameters. Where the 6x6 inverse is damped (sigma_min(J_obj) <
-// damping_sigma) the Euler loop stops at x~ = mu^2 lambda / K_trp instead;
-// this solver still solves x~ = 0 there (result.damped tells).
+// step at the result with the original parameters. Where the 6x6 inverse is
+// damped (sigma_min(J_obj) < damping_sigma) the Euler loop stops at
+// x~ = mu^2 lambda / K_trp instead; this solver still solves x~ = 0 there
+// (result.damped tells).
 
 #include "coop/planner/damping.hpp"
 #include "coop/planner/fast_solver.hpp"
