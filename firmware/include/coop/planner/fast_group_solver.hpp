@@ -35,8 +35,12 @@
 //     each restored onto the curve and its P evaluated; the longest trial that
 //     decreases P enough (Armijo) is taken, but only while P has been falling
 //     along the trials seen so far: a rise between two trials marks a hump of
-//     P on the curve, beyond which the Euler flow would not go.
-// So every accepted iterate is on the curve and P only decreases along them;
+//     P on the curve, beyond which the Euler flow would not go. Where the
+//     predicted decrease is below P's rounding (|g s| < 100 x 16 eps |P|),
+//     the full Newton step is taken instead (it is then far too short to
+//     pass a hump), so the last digits come from the slope, not from P.
+// So every accepted iterate is on the curve and P only decreases along them
+// (to rounding);
 // the result is the local minimum the Euler flow reaches from the same side.
 //
 // Cost: the approach steps, then params.fast_iterations iterations that each
@@ -183,7 +187,10 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     ws.chol6.compute(G);
     Eigen::Matrix<Scalar, 6, kDof> Y = J;
     ws.chol6.forwardSubstitute(Y);
-    const Vec6<Scalar> lambda = -ws.chol6.solve(J * theta);
+    // One refinement step against J J^T itself takes out the shift's bias.
+    const Vec6<Scalar> J_theta = J * theta;
+    Vec6<Scalar> lambda = -ws.chol6.solve(J_theta);
+    lambda -= ws.chol6.solve(J_theta + J * (J.transpose() * lambda));
     const Joints force = theta + J.transpose() * lambda;  // -(grad P) along the curve
     const Scalar residual = std::sqrt(force.squaredNorm() + xdot.squaredNorm());
     // Stationary to rounding: relative to the size of the forces.
@@ -218,6 +225,7 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     const Scalar s = curvature > Scalar(0) ? std::min(std::max(newton, -s_max), s_max) : downhill;
 
     const Scalar slack = Scalar(16) * eps * std::max(Scalar(1), std::abs(P));
+    const bool resolved = std::abs(slope * s) > Scalar(100) * slack;
     Scalar previous = P;
     bool falling = true;
     Joints next = q;
@@ -231,8 +239,12 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
       clamped = restoreConstraint(robot, ws, b_T_obj_d, kFastGroupRestorations, trial) || clamped;
       const Scalar Pt = potential(robot, pe, ws, trial, b_T_obj_d, kGroupFirstPoi, false);
       falling = falling && std::isfinite(Pt) && Pt <= previous + slack;
+      // Near the minimum the decrease s * slope / 2 drowns in P's rounding:
+      // there the full Newton step is taken (it is too short to pass a hump).
+      const bool newton_step = k + 1 == kFastGroupTrials && curvature > Scalar(0);
       const bool ok =
-          falling && trial.allFinite() && Pt <= P + Scalar(1e-4) * alpha * s * slope + slack;
+          trial.allFinite() && ((falling && Pt <= P + Scalar(1e-4) * alpha * s * slope + slack) ||
+                                (newton_step && !resolved));
       next = ok ? trial : next;
       next_P = ok ? Pt : next_P;
       next_clamped = ok ? clamped : next_clamped;
