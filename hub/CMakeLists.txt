@@ -2,10 +2,13 @@
 add_library(coop_hub STATIC
   src/config.cpp
   src/hub_core.cpp
+  src/laser_feed.cpp
+  src/status.cpp
   src/udp_hub.cpp)
 add_library(coop::hub ALIAS coop_hub)
 target_include_directories(coop_hub PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(coop_hub PUBLIC coop::firmware coop::linux PRIVATE coop::settings)
+# The laser (hub/laser, added below) feeds the agreements' obstacles.
+target_link_libraries(coop_hub PUBLIC coop::firmware coop::linux coop::laser PRIVATE coop::settings)
 
 add_executable(coop-hub src/coop_hub_main.cpp)
 target_link_libraries(coop-hub PRIVATE coop::hub coop::settings)
@@ -13,9 +16,7 @@ target_link_libraries(coop-hub PRIVATE coop::hub coop::settings)
 add_executable(coop-keygen src/coop_keygen_main.cpp)
 target_link_libraries(coop-keygen PRIVATE coop::linux coop::settings)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/laser/CMakeLists.txt)
-  add_subdirectory(laser)
-endif()
+add_subdirectory(laser)
 
 # Tools: the round latency / CPU benchmark (spawns coop-hub).
 add_library(coop_hub_tools INTERFACE)

@@ -65,6 +65,76 @@ Obstacle<double> parseObstacle(int line, const std::string& v) {
   fail(line, "obstacle must be 'point X Y Z' or 'line X Y Z DX DY DZ' [m], got '" + v + "'");
 }
 
+std::vector<double> parseNumbers(int line, const std::string& key, const std::string& v,
+                                 std::size_t n) {
+  std::istringstream in(v);
+  std::vector<double> x;
+  std::string tok;
+  while (in >> tok) x.push_back(parseDouble(line, key, tok));
+  if (x.size() != n) fail(line, key + " needs " + std::to_string(n) + " numbers, got '" + v + "'");
+  return x;
+}
+
+std::array<double, 3> parseVec3(int line, const std::string& key, const std::string& v) {
+  const std::vector<double> x = parseNumbers(line, key, v, 3);
+  return {x[0], x[1], x[2]};
+}
+
+double parsePositive(int line, const std::string& key, const std::string& v) {
+  const double x = parseDouble(line, key, v);
+  if (x <= 0) fail(line, key + " must be > 0, got '" + v + "'");
+  return x;
+}
+
+/// The laser_* keys; false when `key` is not one of them.
+bool parseLaserKey(int line, const std::string& key, const std::string& v, LaserSettings& l) {
+  if (key == "laser_sensor") {
+    if (v.empty()) fail(line, "laser_sensor must not be empty");
+    l.sensor = v;
+  } else if (key == "laser_mount_origin") {
+    l.mount_origin = parseVec3(line, key, v);
+  } else if (key == "laser_mount_forward") {
+    l.mount_forward = parseVec3(line, key, v);
+  } else if (key == "laser_mount_normal") {
+    l.mount_normal = parseVec3(line, key, v);
+  } else if (key == "laser_roi") {
+    const std::vector<double> x = parseNumbers(line, key, v, 6);
+    l.roi_min = {x[0], x[1], x[2]};
+    l.roi_max = {x[3], x[4], x[5]};
+    for (std::size_t i = 0; i < 3; ++i)
+      if (l.roi_min[i] >= l.roi_max[i])
+        fail(line, "laser_roi is 'X0 Y0 Z0 X1 Y1 Z1' with X0 < X1, Y0 < Y1, Z0 < Z1");
+    l.has_roi = true;
+  } else if (key == "laser_background_scans") {
+    l.background_scans = static_cast<int>(parseInt(line, key, v, 0, 1000));
+  } else if (key == "laser_background_margin_m") {
+    l.background_margin_m = parsePositive(line, key, v);
+  } else if (key == "laser_body_radius_m") {
+    l.body_radius_m = parsePositive(line, key, v);
+  } else if (key == "laser_object_radius_m") {
+    l.object_radius_m = parsePositive(line, key, v);
+  } else if (key == "laser_stale_timeout_ms") {
+    l.stale_timeout_s = static_cast<double>(parseInt(line, key, v, 1, 60000)) * 1e-3;
+  } else if (key == "laser_min_points") {
+    l.min_points = static_cast<int>(parseInt(line, key, v, 1, 10000));
+  } else if (key == "laser_max_diameter_m") {
+    l.max_diameter_m = parsePositive(line, key, v);
+  } else if (key == "laser_cluster_jump_m") {
+    l.cluster_jump_m = parsePositive(line, key, v);
+  } else if (key == "laser_gate_m") {
+    l.gate_m = parsePositive(line, key, v);
+  } else if (key == "laser_confirm_scans") {
+    l.confirm_scans = static_cast<int>(parseInt(line, key, v, 1, 1000));
+  } else if (key == "laser_max_missed") {
+    l.max_missed = static_cast<int>(parseInt(line, key, v, 0, 1000));
+  } else if (key == "laser_max_obstacles") {
+    l.max_obstacles = static_cast<int>(parseInt(line, key, v, 0, kMaxObstacles));
+  } else {
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 HubConfig parseConfig(const std::string& text) {
@@ -74,6 +144,7 @@ HubConfig parseConfig(const std::string& text) {
   int line = 0;
   bool have_robots = false;
   bool have_key = false;
+  bool laser_keys = false;  // any laser_* key other than laser_sensor
   while (std::getline(in, raw)) {
     ++line;
     const auto hash = raw.find('#');
@@ -114,6 +185,25 @@ HubConfig parseConfig(const std::string& text) {
       c.port_file = v;
     } else if (key == "round_log") {
       c.round_log = v;
+    } else if (key == "status_file") {
+      c.status_file = v;
+    } else if (key == "status_interval_ms") {
+      c.status_interval_s = static_cast<double>(parseInt(line, key, v, 10, 600000)) * 1e-3;
+    } else if (key == "robot_base") {
+      std::istringstream rb(v);
+      std::string id_text;
+      rb >> id_text;
+      RobotBase b;
+      b.id = static_cast<std::uint8_t>(parseInt(line, key, id_text, 1, 255));
+      std::string rest;
+      std::getline(rb, rest);
+      b.p = parseVec3(line, key, trim(rest));
+      for (const RobotBase& o : c.robot_bases)
+        if (o.id == b.id) fail(line, "robot_base for robot " + id_text + " given twice");
+      c.robot_bases.push_back(b);
+    } else if (key.rfind("laser_", 0) == 0) {
+      if (!parseLaserKey(line, key, v, c.laser)) fail(line, "unknown key '" + key + "'");
+      laser_keys = true;
     } else {
       fail(line, "unknown key '" + key + "'");
     }
@@ -122,6 +212,16 @@ HubConfig parseConfig(const std::string& text) {
   if (c.robots.size() < 2 || c.robots.size() > kMaxRobots)
     throw HubError("config: robots must list between 2 and " + std::to_string(kMaxRobots) + " ids");
   if (!have_key) throw HubError("config: 'key_file' is required");
+  if (laser_keys && !c.laser.enabled())
+    throw HubError("config: laser_* keys given but no laser_sensor (e.g. tcp:192.168.0.10:10940)");
+  for (const RobotBase& b : c.robot_bases) {
+    bool known = false;
+    for (std::uint8_t id : c.robots) known = known || id == b.id;
+    if (!known)
+      throw HubError("config: robot_base for robot " + std::to_string(b.id) +
+                     ", which is not in 'robots'");
+  }
+  c.hold_when_obstacles_stale = c.laser.enabled();
   return c;
 }
 
@@ -135,7 +235,7 @@ HubConfig loadConfig(const std::string& path) {
   const auto slash = path.find_last_of('/');
   if (slash != std::string::npos) {
     const std::string dir = path.substr(0, slash + 1);
-    for (std::string* p : {&c.key_file, &c.port_file, &c.round_log})
+    for (std::string* p : {&c.key_file, &c.port_file, &c.round_log, &c.status_file})
       if (!p->empty() && (*p)[0] != '/') *p = dir + *p;
   }
   return c;

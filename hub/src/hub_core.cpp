@@ -32,7 +32,9 @@ HubCore::HubCore(const HubConfig& config, const wire::Authenticator& auth, std::
     r.last_heard_ns = kNever;
     robots_.push_back(r);
   }
-  setObstacles(config_.obstacles, config_.obstacles_stale);
+  // A laser-fed hub starts stale: nothing is known about obstacles until the
+  // first scans are in (the laser feed clears it).
+  setObstacles(config_.obstacles, config_.obstacles_stale || config_.hold_when_obstacles_stale);
 }
 
 HubCore::Robot* HubCore::find(std::uint8_t id) {
@@ -171,8 +173,18 @@ void HubCore::tryCompleteRound(std::int64_t /*now_ns*/, std::vector<Outgoing>& o
   }
   if (live == 0) return;
   const bool all_live = live == robots_.size();
+  // Stale obstacles (the laser is down or not ready) hold the team as a
+  // silent robot does: moving on an outdated obstacle list is not safe.
+  const bool stale_hold = config_.hold_when_obstacles_stale && obstacles_stale_;
+  if (stale_hold && !stale_hold_)
+    event("obstacles stale: fault, holding the last agreed pose until the laser is back");
+  if (!stale_hold && stale_hold_) event("obstacles fresh again");
+  stale_hold_ = stale_hold;
   std::uint8_t flags = 0;
-  if (all_live) {
+  if (stale_hold) {
+    flags = wire::agreement_flags::kHolding | wire::agreement_flags::kFault;
+    ++stats_.rounds_stale;
+  } else if (all_live) {
     PoseSet<double, kMaxRobots> set;
     for (const Robot& r : robots_) (void)set.push(wire::fromWirePose<double>(r.latest.w_T_obj_d0));
     Transform<double> mean;
@@ -189,16 +201,21 @@ void HubCore::tryCompleteRound(std::int64_t /*now_ns*/, std::vector<Outgoing>& o
   } else {
     flags = wire::agreement_flags::kHolding | wire::agreement_flags::kFault;
   }
-  if (all_live && faulted_) event("all robots back: fault cleared, averaging again");
-  if (!all_live && !faulted_) {
+  const bool fault = !all_live || stale_hold;
+  if (all_live && robots_missing_)
+    event(stale_hold ? "all robots back (still holding: obstacles stale)"
+                     : "all robots back: fault cleared, averaging again");
+  if (!all_live && !robots_missing_) {
     std::string missing;
     for (const Robot& r : robots_)
       if (!r.live) missing += " " + std::to_string(r.id);
     event("fault: holding the last agreed pose; robots not live:" + missing);
   }
-  faulted_ = !all_live;
+  robots_missing_ = !all_live;
+  faulted_ = fault;
 
   wire::Agreement a = makeAgreement(flags);
+  last_round_flags_ = a.flags;
   for (const Robot& r : robots_) {
     if (!r.bound) continue;
     wire::AgreementEntry& e = a.entries[a.entry_count++];
@@ -259,6 +276,21 @@ void HubCore::send(const wire::Agreement& a, const Endpoint& to, std::vector<Out
   out.push_back(o);
 }
 
+std::vector<HubCore::RobotView> HubCore::robotViews() const {
+  std::vector<RobotView> out;
+  out.reserve(robots_.size());
+  for (const Robot& r : robots_) {
+    RobotView v;
+    v.id = r.id;
+    v.bound = r.bound;
+    v.live = r.live;
+    v.last_heard_ns = r.last_heard_ns;
+    v.latest = r.latest;
+    out.push_back(v);
+  }
+  return out;
+}
+
 void HubCore::rearmDropLog() { drop_logged_.fill(false); }
 
 std::string HubCore::statsLine() const {
@@ -269,7 +301,7 @@ std::string HubCore::statsLine() const {
     << " holding=" << stats_.rounds_holding << " proposals=" << stats_.proposals
     << " join_replies=" << stats_.join_replies << " timeouts=" << stats_.timeouts
     << " live=" << live << "/" << robots_.size() << " fault=" << (faulted_ ? 1 : 0)
-    << " drops=" << stats_.drops.total();
+    << " stale_rounds=" << stats_.rounds_stale << " drops=" << stats_.drops.total();
   for (std::size_t i = 1; i < wire::kDropReasonCount; ++i) {
     const auto r = static_cast<wire::DropReason>(i);
     if (stats_.drops[r] > 0) s << " " << wire::toString(r) << "=" << stats_.drops[r];

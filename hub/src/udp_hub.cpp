@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "coop/hub/hub_error.hpp"
+#include "coop/hub/status.hpp"
 #include "coop/linux/key_file.hpp"
 #include "coop/linux/sodium_authenticator.hpp"
 
@@ -48,6 +49,13 @@ void writeRoundLine(std::FILE* f, const wire::Agreement& a) {
   for (std::size_t i = 0; i < a.entry_count; ++i)
     std::fprintf(f, "%s%u:%u:%u:%u", i == 0 ? "" : ";", a.entries[i].robot_id,
                  a.entries[i].robot_session, a.entries[i].cycle, a.entries[i].flags);
+  // The obstacles: kind:x:y:z;... (kind 0 point, 1 line along its direction).
+  std::fputc(',', f);
+  for (std::size_t i = 0; i < a.obstacle_count; ++i)
+    std::fprintf(f, "%s%u:%.9g:%.9g:%.9g", i == 0 ? "" : ";",
+                 static_cast<unsigned>(a.obstacles[i].kind),
+                 static_cast<double>(a.obstacles[i].p[0]), static_cast<double>(a.obstacles[i].p[1]),
+                 static_cast<double>(a.obstacles[i].p[2]));
   std::fputc('\n', f);
 }
 
@@ -96,6 +104,8 @@ UdpHub::UdpHub(const HubConfig& config, Log log) : config_(config), log_(std::mo
     rl = [f = round_log_](const wire::Agreement& a) { writeRoundLine(f, a); };
   const std::uint64_t session = linux_target::randomSessionId();
   core_ = std::make_unique<HubCore>(config_, impl_->auth, session, log_, rl);
+  if (config_.laser.enabled())
+    laser_ = std::make_unique<LaserFeed>(config_.laser, config_.robot_bases, log_);
 
   if (!config_.port_file.empty()) {
     // Written last and renamed into place, so a reader never sees a partial file.
@@ -112,10 +122,12 @@ UdpHub::UdpHub(const HubConfig& config, Log log) : config_(config), log_(std::mo
   for (std::uint8_t id : config_.robots) ids += (ids.empty() ? "" : ",") + std::to_string(id);
   log_("coop-hub session=" + std::to_string(session) + " listening on " + config_.listen_address +
        ":" + std::to_string(port_) + " robots=" + ids +
-       " robot_timeout_ms=" + std::to_string(config_.robot_timeout_ns / 1000000));
+       " robot_timeout_ms=" + std::to_string(config_.robot_timeout_ns / 1000000) +
+       (laser_ ? " laser=" + config_.laser.sensor : std::string(" laser=none")));
 }
 
 UdpHub::~UdpHub() {
+  if (laser_) laser_->stop();
   if (fd_ >= 0) ::close(fd_);
   if (round_log_ != nullptr) std::fclose(round_log_);
 }
@@ -137,6 +149,15 @@ void UdpHub::run(const std::atomic<bool>& stop) {
   std::int64_t next_flush = 0;
   std::uint64_t wakeups = 0;    // receive calls that returned datagrams
   std::uint64_t datagrams = 0;  // datagrams they returned
+  const std::int64_t t0 = monotonicNs();
+  const auto status_period = static_cast<std::int64_t>(config_.status_interval_s * 1e9);
+  std::int64_t next_status = t0;
+  if (laser_) laser_->start();
+  // The newest scan (if any) becomes the obstacle list before the datagrams
+  // that follow are answered.
+  auto pollLaser = [&]() {
+    if (laser_) laser_->update(*core_, config_.obstacles, laser::LaserClient::steadySecondsNow());
+  };
 
   auto flush = [&]() {
     if (out.empty()) return;
@@ -182,6 +203,7 @@ void UdpHub::run(const std::atomic<bool>& stop) {
         msgs[i].msg_hdr.msg_iovlen = 1;
       }
       const int n = ::recvmmsg(fd_, msgs.data(), kBatch, MSG_WAITFORONE, nullptr);
+      pollLaser();
       if (n <= 0) break;
       ++wakeups;
       datagrams += static_cast<std::uint64_t>(n);
@@ -199,9 +221,23 @@ void UdpHub::run(const std::atomic<bool>& stop) {
     core_->tick(now, out);
     flush();
     if (stats_period > 0 && now >= next_stats) {
-      log_(core_->statsLine());
+      std::string line = core_->statsLine();
+      if (laser_)
+        line += " laser_scans=" + std::to_string(laser_->clientStats().scans) +
+                " laser_stale=" + (laser_->stale() ? "1" : "0") +
+                " tracks=" + std::to_string(laser_->tracks().size());
+      log_(line);
       core_->rearmDropLog();
       next_stats = now + stats_period;
+    }
+    if (!config_.status_file.empty() && now >= next_status) {
+      try {
+        writeFileAtomically(config_.status_file,
+                            statusJson(*core_, laser_.get(), static_cast<double>(now - t0) * 1e-9));
+      } catch (const HubError& e) {
+        log_(std::string("status_file: ") + e.what());  // a full disk must not stop the hub
+      }
+      next_status = now + status_period;
     }
     if (round_log_ != nullptr && now >= next_flush) {
       std::fflush(round_log_);
@@ -209,6 +245,14 @@ void UdpHub::run(const std::atomic<bool>& stop) {
     }
   }
   if (round_log_ != nullptr) std::fflush(round_log_);
+  if (laser_) {
+    const laser::LaserClientStats st = laser_->clientStats();
+    log_("laser final scans=" + std::to_string(st.scans) + " connects=" +
+         std::to_string(st.connects) + " disconnects=" + std::to_string(st.disconnects) +
+         " checksum_errors=" + std::to_string(st.decoder.checksum_errors) +
+         " dropped_scans=" + std::to_string(st.decoder.dropped_scans));
+    laser_->stop();
+  }
   log_("final " + core_->statsLine() + " wakeups=" + std::to_string(wakeups) +
        " datagrams=" + std::to_string(datagrams));
 }

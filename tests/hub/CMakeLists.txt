@@ -10,3 +10,6 @@ add_dependencies(hub_loopback_test coop-hub coop-robot)
 # only that rounds complete and every robot applies the same agreement).
 add_test(NAME coop_hub_bench_smoke
          COMMAND coop-hub-bench --robots 2 --robots 8 --rate 500 --seconds 0.5)
+
+# The laser in the hub: emulator -> LaserFeed -> HubCore in one process.
+coop_add_test(hub_laser_test laser_hub_test.cpp LIBS coop::hub)

@@ -105,5 +105,67 @@ TEST_F(HubKeyFileTest, RefusesToStartWithAMissingShortOrReadableKey) {
   EXPECT_EQ(refusal(), "");
 }
 
+TEST(HubConfig, ParsesTheLaserKeysAndRobotBases) {
+  const HubConfig c = parseConfig(
+      "robots = 1, 2\nkey_file = k\n"
+      "laser_sensor = tcp:192.168.0.10:10940\n"
+      "laser_mount_origin = 0.5 0 1.3\n"
+      "laser_mount_forward = 0 0 -1\n"
+      "laser_mount_normal = 0 -1 0\n"
+      "laser_roi = -0.5 -0.2 0.0  1.5 0.2 1.5\n"
+      "laser_background_scans = 0\n"
+      "laser_body_radius_m = 0.1\n"
+      "laser_object_radius_m = 0.15\n"
+      "laser_stale_timeout_ms = 250\n"
+      "laser_confirm_scans = 2\n"
+      "laser_max_missed = 4\n"
+      "laser_max_obstacles = 3\n"
+      "robot_base = 1 0 0 0\n"
+      "robot_base = 2 0.956 0 0\n"
+      "status_file = /tmp/status.json\n"
+      "status_interval_ms = 500\n");
+  EXPECT_TRUE(c.laser.enabled());
+  EXPECT_TRUE(c.hold_when_obstacles_stale);
+  EXPECT_EQ(c.laser.sensor, "tcp:192.168.0.10:10940");
+  EXPECT_DOUBLE_EQ(c.laser.mount_origin[2], 1.3);
+  EXPECT_DOUBLE_EQ(c.laser.mount_normal[1], -1.0);
+  ASSERT_TRUE(c.laser.has_roi);
+  EXPECT_DOUBLE_EQ(c.laser.roi_min[0], -0.5);
+  EXPECT_DOUBLE_EQ(c.laser.roi_max[2], 1.5);
+  EXPECT_EQ(c.laser.background_scans, 0);
+  EXPECT_DOUBLE_EQ(c.laser.body_radius_m, 0.1);
+  EXPECT_DOUBLE_EQ(c.laser.object_radius_m, 0.15);
+  EXPECT_DOUBLE_EQ(c.laser.stale_timeout_s, 0.25);
+  EXPECT_EQ(c.laser.confirm_scans, 2);
+  EXPECT_EQ(c.laser.max_missed, 4);
+  EXPECT_EQ(c.laser.max_obstacles, 3);
+  ASSERT_EQ(c.robot_bases.size(), 2u);
+  EXPECT_EQ(c.robot_bases[1].id, 2);
+  EXPECT_DOUBLE_EQ(c.robot_bases[1].p[0], 0.956);
+  EXPECT_EQ(c.status_file, "/tmp/status.json");
+  EXPECT_DOUBLE_EQ(c.status_interval_s, 0.5);
+}
+
+TEST(HubConfig, WithoutALaserNothingHoldsOnStaleObstacles) {
+  const HubConfig c = parseConfig("robots = 1, 2\nkey_file = k\nobstacles_stale = true\n");
+  EXPECT_FALSE(c.laser.enabled());
+  EXPECT_FALSE(c.hold_when_obstacles_stale);
+}
+
+TEST(HubConfig, RejectsBadLaserKeys) {
+  const std::string head = "robots = 1, 2\nkey_file = k\n";
+  const std::string laser = head + "laser_sensor = tcp:127.0.0.1:10940\n";
+  for (const std::string& bad : {head + "laser_body_radius_m = 0.1\n",  // no laser_sensor
+                                 laser + "laser_mount_origin = 1 2\n",  // too few numbers
+                                 laser + "laser_roi = 1 0 0 0 1 1\n",   // min > max
+                                 laser + "laser_max_obstacles = 9\n",  // more than the wire carries
+                                 laser + "laser_body_radius_m = -1\n",  // not positive
+                                 laser + "laser_frobnicate = 1\n",      // unknown
+                                 laser + "robot_base = 3 0 0 0\n",      // not a configured robot
+                                 laser + "robot_base = 1 0 0 0\nrobot_base = 1 1 0 0\n"}) {
+    EXPECT_THROW(parseConfig(bad), HubError) << bad;
+  }
+}
+
 }  // namespace
 }  // namespace coop::hub

@@ -330,5 +330,62 @@ TEST_F(HubCoreTest, ObstaclesAndTheirStaleFlagReachEveryAgreement) {
   EXPECT_NE(got[0].flags & wire::agreement_flags::kObstaclesStale, 0);
 }
 
+TEST_F(HubCoreTest, StaleObstaclesHoldTheTeamWhenALaserFeedsThem) {
+  config.hold_when_obstacles_stale = true;
+  HubCore hub(config, auth, kSession);
+  join(hub, 0);
+  auto got = cycle(hub, kMs, poseAt(0.2f, 0), poseAt(0.4f, 0));
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_NE(got[0].flags & wire::agreement_flags::kOk, 0);
+  EXPECT_NEAR(got[0].w_T_obj_d.p[0], 0.3f, 1e-6f);
+  // The laser goes stale: rounds still complete, but hold the last mean.
+  hub.setObstacles({Obstacle<double>::point({1.0, 1.0, 1.0})}, true);
+  for (int k = 0; k < 3; ++k) {
+    got = cycle(hub, (2 + k) * kMs, poseAt(0.6f, 0), poseAt(0.8f, 0));
+    ASSERT_EQ(got.size(), 1u);
+    EXPECT_EQ(got[0].flags & wire::agreement_flags::kOk, 0);
+    EXPECT_NE(got[0].flags & wire::agreement_flags::kHolding, 0);
+    EXPECT_NE(got[0].flags & wire::agreement_flags::kFault, 0);
+    EXPECT_NE(got[0].flags & wire::agreement_flags::kObstaclesStale, 0);
+    EXPECT_NEAR(got[0].w_T_obj_d.p[0], 0.3f, 1e-6f);
+    EXPECT_EQ(got[0].obstacle_count, 1);  // the last known list, flagged stale
+  }
+  EXPECT_EQ(hub.stats().rounds_stale, 3u);
+  EXPECT_TRUE(hub.faulted());
+  // Fresh again: the next round averages the latest proposals.
+  hub.setObstacles({}, false);
+  got = cycle(hub, 6 * kMs, poseAt(0.6f, 0), poseAt(0.8f, 0));
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_NE(got[0].flags & wire::agreement_flags::kOk, 0);
+  EXPECT_EQ(got[0].flags & (wire::agreement_flags::kHolding | wire::agreement_flags::kFault |
+                            wire::agreement_flags::kObstaclesStale),
+            0);
+  EXPECT_NEAR(got[0].w_T_obj_d.p[0], 0.7f, 1e-6f);
+  EXPECT_FALSE(hub.faulted());
+}
+
+TEST_F(HubCoreTest, AStaticListFlaggedStaleDoesNotHoldWithoutALaser) {
+  config.obstacles_stale = true;
+  HubCore hub(config, auth, kSession);
+  join(hub, 0);
+  const auto got = cycle(hub, kMs, poseAt(0.2f, 0), poseAt(0.4f, 0));
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_NE(got[0].flags & wire::agreement_flags::kOk, 0);
+  EXPECT_NE(got[0].flags & wire::agreement_flags::kObstaclesStale, 0);
+}
+
+TEST_F(HubCoreTest, RobotViewsCarryTheLatestProposalsPois) {
+  HubCore hub(config, auth, kSession);
+  join(hub, 0);
+  (void)cycle(hub, kMs, poseAt(0.2f, 0), poseAt(0.4f, 0));
+  const auto views = hub.robotViews();
+  ASSERT_EQ(views.size(), 2u);
+  EXPECT_EQ(views[0].id, 2);
+  EXPECT_TRUE(views[0].bound);
+  EXPECT_TRUE(views[0].live);
+  EXPECT_NEAR(views[0].latest.w_T_obj_d0.p[0], 0.2f, 1e-6f);
+  EXPECT_EQ(views[1].latest.cycle, r3.cycle);
+}
+
 }  // namespace
 }  // namespace coop::hub

@@ -38,6 +38,8 @@ struct Options {
   double deadline_ms = 5.0;
   double hold_ms = 50.0;
   std::string log_file;
+  std::string status_file;  // --status: a small JSON snapshot, rewritten every status_ms
+  double status_ms = 100.0;
   std::string planner = coop::linux_target::kDefaultPlanner;
   double horizon_s = 0.0;             // --horizon-s: planning horizon T_itr (0: the paper's 5 s)
   int team_count = 0;                 // --team: the paper's set-up for this many robots
@@ -64,7 +66,9 @@ void usage(std::FILE* f) {
       "  --planner NAME      " COOP_ROBOT_PLANNER_HELP
       "\n"
       "  --horizon-s T       planning horizon T_itr [s] (default: the paper's 5)\n"
-      "  --log FILE          one CSV line per cycle (see coop_robot.cpp)\n",
+      "  --log FILE          one CSV line per cycle (see coop_robot.cpp)\n"
+      "  --status FILE       JSON snapshot (state, mode, poses, cycle time), rewritten\n"
+      "                      every --status-ms (default 100) via a rename\n",
       f);
 }
 
@@ -93,7 +97,9 @@ bool parseArgs(int argc, char** argv, Options& o) {
     kPlanner,
     kLog,
     kTeam,
-    kHorizon
+    kHorizon,
+    kStatus,
+    kStatusMs
   };
   static const option kOptions[] = {{"hub", required_argument, nullptr, 'H'},
                                     {"id", required_argument, nullptr, 'i'},
@@ -110,6 +116,8 @@ bool parseArgs(int argc, char** argv, Options& o) {
                                     {"horizon-s", required_argument, nullptr, kHorizon},
                                     {"planner", required_argument, nullptr, kPlanner},
                                     {"log", required_argument, nullptr, kLog},
+                                    {"status", required_argument, nullptr, kStatus},
+                                    {"status-ms", required_argument, nullptr, kStatusMs},
                                     {"help", no_argument, nullptr, 'h'},
                                     {nullptr, 0, nullptr, 0}};
   int c = 0;
@@ -169,6 +177,12 @@ bool parseArgs(int argc, char** argv, Options& o) {
       case kLog:
         o.log_file = optarg;
         break;
+      case kStatus:
+        o.status_file = optarg;
+        break;
+      case kStatusMs:
+        ok = parseNumbers(optarg, &o.status_ms, 1) && o.status_ms > 0 && ok;
+        break;
       case 'h':
         usage(stdout);
         std::exit(0);
@@ -183,6 +197,54 @@ bool parseArgs(int argc, char** argv, Options& o) {
 [[maybe_unused]] void printPose(std::FILE* f, const coop::wire::WirePose& w) {
   for (float v : w.p) std::fprintf(f, ",%.9g", static_cast<double>(v));
   for (float v : w.q) std::fprintf(f, ",%.9g", static_cast<double>(v));
+}
+
+/// The robot's state as the demo shows it: coordinated (this cycle's
+/// agreement, averaged over the whole team), holding (the hub holds the team,
+/// or no agreement for longer than the hold timeout), late, waiting or
+/// planner_error.
+const char* teamState(coop::node::CycleMode mode, std::uint8_t hub_flags) {
+  using coop::node::CycleMode;
+  const bool hub_ok = (hub_flags & coop::wire::agreement_flags::kOk) != 0;
+  switch (mode) {
+    case CycleMode::kAgreed:
+      return hub_ok ? "coordinated" : "holding";
+    case CycleMode::kLate:
+      return hub_ok ? "late" : "holding";
+    case CycleMode::kHolding:
+      return "holding";
+    case CycleMode::kWaiting:
+      return "waiting";
+    default:
+      return "planner_error";
+  }
+}
+
+/// Writes the status snapshot to path.tmp and renames it onto path (a reader
+/// never sees a partial file). Errors are ignored: the status is advisory.
+template <typename Report>
+void writeStatus(const std::string& path, int id, const Report& r, double cycle_ms,
+                 const long* counts) {
+  char buf[1024];
+  const auto p = coop::wire::toWirePose(r.w_T_obj_d0);
+  const int n = std::snprintf(
+      buf, sizeof buf,
+      "{\"id\":%d,\"cycle\":%u,\"mode\":\"%s\",\"state\":\"%s\",\"hub_flags\":%u,"
+      "\"round\":%u,\"has_pose\":%s,\"pose\":[%.6f,%.6f,%.6f],\"proposal\":[%.6f,%.6f,%.6f],"
+      "\"cycle_ms\":%.3f,\"counts\":{\"agreed\":%ld,\"late\":%ld,\"holding\":%ld,"
+      "\"waiting\":%ld,\"planner_error\":%ld}}\n",
+      id, r.cycle, coop::node::toString(r.mode), teamState(r.mode, r.hub_flags), r.hub_flags,
+      r.round, r.has_pose ? "true" : "false", static_cast<double>(r.w_T_obj_d_wire.p[0]),
+      static_cast<double>(r.w_T_obj_d_wire.p[1]), static_cast<double>(r.w_T_obj_d_wire.p[2]),
+      static_cast<double>(p.p[0]), static_cast<double>(p.p[1]), static_cast<double>(p.p[2]),
+      cycle_ms, counts[0], counts[1], counts[2], counts[3], counts[4]);
+  if (n <= 0 || static_cast<std::size_t>(n) >= sizeof buf) return;
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  if (f == nullptr) return;
+  const bool written =
+      std::fwrite(buf, 1, static_cast<std::size_t>(n), f) == static_cast<std::size_t>(n);
+  if (std::fclose(f) == 0 && written) (void)std::rename(tmp.c_str(), path.c_str());
 }
 
 template <typename Planner>
@@ -227,6 +289,8 @@ int runRobot(const Options& o, Planner& planner,
   coop::node::CycleMode last_mode = coop::node::CycleMode::kWaiting;
   std::uint64_t last_session = 0;
   long counts[5] = {0, 0, 0, 0, 0};
+  const auto status_period = static_cast<std::int64_t>(o.status_ms * 1e6);
+  std::int64_t next_status = clock.nowNs();
   for (long k = 0; !g_stop.load() && (o.cycles == 0 || k < o.cycles); ++k) {
     Joints q_ref = q;
     const std::int64_t start = clock.nowNs();
@@ -234,6 +298,13 @@ int runRobot(const Options& o, Planner& planner,
     const bool finite = q_ref.allFinite();
     if (finite) q = q_ref;  // the kinematic stand-in: the reference becomes the next measurement
     ++counts[static_cast<int>(r.mode)];
+    if (!o.status_file.empty()) {
+      const std::int64_t done = clock.nowNs();
+      if (done >= next_status) {
+        writeStatus(o.status_file, o.id, r, static_cast<double>(done - start) * 1e-6, counts);
+        next_status = done + status_period;
+      }
+    }
     if (r.mode != last_mode || (r.has_pose && r.hub_session != last_session)) {
       std::fprintf(stderr, "coop-robot %d: cycle %u %s (hub session %llu round %u flags 0x%02x)\n",
                    o.id, r.cycle, coop::node::toString(r.mode),

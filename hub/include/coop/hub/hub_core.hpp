@@ -9,7 +9,8 @@
 // of their latest proposals (flag ok); if any robot is silent for longer than
 // the robot timeout, the hub holds the last agreed pose (flags holding, fault)
 // for the live ones, and resumes averaging once every robot is back with a
-// fresh proposal.
+// fresh proposal. With hold_when_obstacles_stale (a laser is configured), a
+// stale obstacle list holds the team in the same way until it is fresh again.
 
 #include <array>
 #include <cstdint>
@@ -37,6 +38,7 @@ struct HubStats {
   std::uint64_t proposals = 0;       ///< fresh proposals accepted
   std::uint64_t timeouts = 0;        ///< times a robot went silent past its timeout
   std::uint64_t mean_failures = 0;   ///< rounds whose mean was ill defined (held instead)
+  std::uint64_t rounds_stale = 0;    ///< rounds held because the obstacles were stale
   wire::DropCounters drops;
 };
 
@@ -62,8 +64,28 @@ class HubCore {
 
   /// The obstacle list sent with every agreement from now on (the laser, or the
   /// configuration), and whether it is stale. At most kMaxObstacles are sent;
-  /// invalid ones are skipped.
+  /// invalid ones are skipped. With config.hold_when_obstacles_stale, rounds
+  /// completed while stale hold the last agreed pose (flags holding, fault,
+  /// obstacles_stale), as for a silent robot.
   void setObstacles(const std::vector<Obstacle<double>>& w_obstacles, bool stale);
+
+  /// A configured robot as the hub last heard it (for the laser self-filter
+  /// and the status file).
+  struct RobotView {
+    std::uint8_t id = 0;
+    bool bound = false;  ///< a fresh proposal was accepted in this hub session
+    bool live = false;   ///< heard within the robot timeout
+    std::int64_t last_heard_ns = 0;
+    wire::Proposal latest;  ///< its latest accepted proposal (valid when bound)
+  };
+  std::vector<RobotView> robotViews() const;
+  /// Flags of the last agreement of a completed round (0 before the first).
+  std::uint8_t lastRoundFlags() const { return last_round_flags_; }
+  bool obstaclesStale() const { return obstacles_stale_; }
+  /// The obstacles sent with every agreement.
+  std::vector<wire::WireObstacle> obstacles() const {
+    return {obstacles_.begin(), obstacles_.begin() + obstacle_count_};
+  }
 
   std::uint64_t session() const { return session_; }
   std::uint32_t round() const { return round_; }
@@ -113,6 +135,9 @@ class HubCore {
   std::array<wire::WireObstacle, kMaxObstacles> obstacles_{};
   std::uint8_t obstacle_count_ = 0;
   bool obstacles_stale_ = false;
+  bool stale_hold_ = false;      ///< the last round held because of stale obstacles
+  bool robots_missing_ = false;  ///< the last round had a robot not live
+  std::uint8_t last_round_flags_ = 0;
   HubStats stats_;
   std::array<bool, wire::kDropReasonCount> drop_logged_{};  ///< first drop per reason is logged
 };

@@ -1,6 +1,9 @@
 #pragma once
-// HubCore on a UDP socket: one thread, poll + recvmmsg/sendmmsg, timeouts
-// checked every millisecond, counters logged every stats_interval_s.
+// HubCore on a UDP socket: one thread, recvmmsg/sendmmsg, timeouts checked
+// at least every 5 ms, counters logged every stats_interval_s. With a laser
+// configured, its client runs in its own thread and the obstacle extraction
+// in this one (LaserFeed); the status file is rewritten every
+// status_interval_ms.
 
 #include <atomic>
 #include <cstdint>
@@ -11,6 +14,7 @@
 
 #include "coop/hub/config.hpp"
 #include "coop/hub/hub_core.hpp"
+#include "coop/hub/laser_feed.hpp"
 
 namespace coop::hub {
 
@@ -30,6 +34,8 @@ class UdpHub {
 
   std::uint16_t port() const { return port_; }
   HubCore& core() { return *core_; }
+  /// The laser feed, or null when no laser is configured.
+  const LaserFeed* laser() const { return laser_.get(); }
 
  private:
   struct Impl;
@@ -39,6 +45,7 @@ class UdpHub {
   std::uint16_t port_ = 0;
   std::unique_ptr<Impl> impl_;
   std::unique_ptr<HubCore> core_;
+  std::unique_ptr<LaserFeed> laser_;
   std::FILE* round_log_ = nullptr;
 };
 
