@@ -13,3 +13,8 @@ add_test(NAME coop_hub_bench_smoke
 
 # The laser in the hub: emulator -> LaserFeed -> HubCore in one process.
 coop_add_test(hub_laser_test laser_hub_test.cpp LIBS coop::hub)
+
+# The laser end to end with real processes: coop-scip-sim -> coop-hub -> coop-robot.
+coop_add_test(hub_laser_loopback_test laser_loopback_test.cpp LIBS coop::hub coop_hub_tools)
+target_compile_definitions(hub_laser_loopback_test PRIVATE COOP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(hub_laser_loopback_test coop-hub coop-robot coop-scip-sim)
