@@ -99,8 +99,12 @@ if [ -z "$sensor" ]; then
 {"sticks": [{"from": [0.10, 0.0, 0.82], "to": [0.86, 0.0, 0.82], "period_s": 16,
              "phase_s": 0, "appear_s": 3.0, "radius": 0.015}]}
 EOF
-  "$bin/coop-scip-sim" --listen 127.0.0.1:0 --scene "$work/scene.json" >"$work/sim.log" 2>&1 &
+  # --robots-from: the emulated arms move as the robots report (the hub's status
+  # file), so the hub's self-filter has real moving bodies to remove.
+  "$bin/coop-scip-sim" --listen 127.0.0.1:0 --scene "$work/scene.json" \
+    --robots-from "$work/hub.json" >"$work/sim.log" 2>&1 &
   pids+=($!)
+  echo "$!" >>"$work/pids"
   wait_for "$work/sim.log" "serving SCIP 2.0 on"
   sim_port=$(sed -n 's/.*serving SCIP 2.0 on 127.0.0.1:\([0-9]*\).*/\1/p' "$work/sim.log")
   sensor="tcp:127.0.0.1:$sim_port"
@@ -125,6 +129,7 @@ robot_base = 2 0.956 0 0
 EOF
 "$bin/coop-hub" --config "$work/hub.conf" >"$work/hub.log" 2>&1 &
 pids+=($!)
+echo "$!" >>"$work/pids"
 wait_for "$work/hub.port" "[0-9]"
 hub_port=$(cat "$work/hub.port")
 
@@ -134,6 +139,7 @@ for i in 0 1; do
     --team "2 $i" --period-ms "$period_ms" --planner "$planner" \
     --status "$work/robot$id.json" >"$work/robot$id.log" 2>&1 &
   pids+=($!)
+  echo "$!" >>"$work/pids"
 done
 
 echo "coop demo: two robots, hub on 127.0.0.1:$hub_port, laser $sensor," \

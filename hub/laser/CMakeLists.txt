@@ -24,7 +24,7 @@ target_link_libraries(coop_laser
   PRIVATE nlohmann_json::nlohmann_json coop::settings)
 
 add_executable(coop-scip-sim tools/coop_scip_sim.cpp)
-target_link_libraries(coop-scip-sim PRIVATE coop::laser coop::settings)
+target_link_libraries(coop-scip-sim PRIVATE coop::laser nlohmann_json::nlohmann_json coop::settings)
 add_executable(coop-laser-watch tools/coop_laser_watch.cpp)
 target_link_libraries(coop-laser-watch PRIVATE coop::laser coop::settings)
 

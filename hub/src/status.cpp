@@ -79,7 +79,8 @@ double angleBetween(const wire::WirePose& a, const wire::WirePose& b) {
 
 }  // namespace
 
-std::string statusJson(const HubCore& core, const LaserFeed* laser, double t_s) {
+std::string statusJson(const HubCore& core, const LaserFeed* laser,
+                       const std::vector<RobotBase>& bases, double t_s) {
   std::ostringstream s;
   const std::uint8_t f = core.lastRoundFlags();
   s << "{\"t\":";
@@ -130,6 +131,11 @@ std::string statusJson(const HubCore& core, const LaserFeed* laser, double t_s) 
     if (i > 0) s << ",";
     s << "{\"id\":" << static_cast<unsigned>(r.id) << ",\"bound\":" << boolText(r.bound)
       << ",\"live\":" << boolText(r.live);
+    for (const RobotBase& b : bases) {
+      if (b.id != r.id) continue;
+      s << ",\"base\":";
+      array(s, b.p);
+    }
     if (r.bound) {
       s << ",\"cycle\":" << r.latest.cycle << ",\"flags\":" << static_cast<unsigned>(r.latest.flags)
         << ",\"robot_holding\":" << boolText((r.latest.flags & wire::proposal_flags::kHolding) != 0)

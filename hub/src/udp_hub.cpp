@@ -233,7 +233,8 @@ void UdpHub::run(const std::atomic<bool>& stop) {
     if (!config_.status_file.empty() && now >= next_status) {
       try {
         writeFileAtomically(config_.status_file,
-                            statusJson(*core_, laser_.get(), static_cast<double>(now - t0) * 1e-9));
+                            statusJson(*core_, laser_.get(), config_.robot_bases,
+                                       static_cast<double>(now - t0) * 1e-9));
       } catch (const HubError& e) {
         log_(std::string("status_file: ") + e.what());  // a full disk must not stop the hub
       }

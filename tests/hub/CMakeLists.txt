@@ -18,3 +18,15 @@ coop_add_test(hub_laser_test laser_hub_test.cpp LIBS coop::hub)
 coop_add_test(hub_laser_loopback_test laser_loopback_test.cpp LIBS coop::hub coop_hub_tools)
 target_compile_definitions(hub_laser_loopback_test PRIVATE COOP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(hub_laser_loopback_test coop-hub coop-robot coop-scip-sim)
+
+# The README's first command, shortened to 8 s (plus a run stopped early).
+# Under the sanitizers planning is slower than the cycle: the hold planner there.
+if(COOP_SANITIZE)
+  set(_demo_planner hold)
+else()
+  set(_demo_planner coop)
+endif()
+add_test(NAME demo_smoke
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo_smoke.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                 ${_demo_planner})
+set_tests_properties(demo_smoke PROPERTIES TIMEOUT 90)

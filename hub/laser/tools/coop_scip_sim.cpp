@@ -3,6 +3,7 @@
 // See hub/laser/README.md.
 #include <fcntl.h>
 #include <getopt.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -10,6 +11,8 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 
@@ -36,7 +39,45 @@ void usage(std::FILE* out) {
                "  --error-status-every N    send every Nth scan as an error status ('50')\n"
                "  --disconnect-every N      drop the client after every N scans\n"
                "  --down-ms MS              after such a drop, refuse clients for MS\n"
+               "  --robots-from FILE        move the scene's robots as coop-hub's status_file\n"
+               "                            says (their reported POIs and bases), re-read\n"
+               "                            every 50 ms\n"
                "  --verbose                 log commands to stderr\n");
+}
+
+/// Follows the robots of a coop-hub status file: robot i of the scene becomes
+/// the chain base, elbow, wrist, gripper, object of the i-th robot listed
+/// there with POIs. Returns true when the scene changed.
+bool followRobots(const std::string& path, coop::laser::Scene& scene, timespec& seen) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return false;
+  if (st.st_mtim.tv_sec == seen.tv_sec && st.st_mtim.tv_nsec == seen.tv_nsec) return false;
+  seen = st.st_mtim;
+  try {
+    std::ifstream f(path);
+    const nlohmann::json j = nlohmann::json::parse(f);
+    bool changed = false;
+    std::size_t i = 0;
+    for (const auto& r : j.at("robots")) {
+      const std::size_t index = i++;
+      if (!r.contains("pois")) continue;
+      coop::laser::RobotBody body;
+      if (r.contains("base")) {
+        const auto& b = r.at("base");
+        body.pois.emplace_back(b.at(0).get<double>(), b.at(1).get<double>(), b.at(2).get<double>());
+      }
+      const auto& pois = r.at("pois");  // object, gripper, wrist, elbow
+      for (std::size_t k = pois.size(); k-- > 0;)
+        body.pois.emplace_back(pois.at(k).at(0).get<double>(), pois.at(k).at(1).get<double>(),
+                               pois.at(k).at(2).get<double>());
+      if (scene.robots.size() <= index) scene.robots.resize(index + 1);
+      scene.robots[index] = body;
+      changed = true;
+    }
+    return changed;
+  } catch (const std::exception&) {
+    return false;  // a file being replaced or not a status file: try again later
+  }
 }
 
 int toInt(const char* s, const char* what) {
@@ -63,6 +104,7 @@ int main(int argc, char** argv) {
   using namespace coop::laser;
   std::string listen = "127.0.0.1:10940";
   std::string scene_file;
+  std::string robots_from;
   bool pty = false;
   double duration = 0.0;
   double noise = -1.0;
@@ -78,6 +120,7 @@ int main(int argc, char** argv) {
                                     {"error-status-every", required_argument, nullptr, 'e'},
                                     {"disconnect-every", required_argument, nullptr, 'x'},
                                     {"down-ms", required_argument, nullptr, 'D'},
+                                    {"robots-from", required_argument, nullptr, 'R'},
                                     {"verbose", no_argument, nullptr, 'v'},
                                     {"help", no_argument, nullptr, 'h'},
                                     {nullptr, 0, nullptr, 0}};
@@ -118,6 +161,9 @@ int main(int argc, char** argv) {
         case 'D':
           options.faults.down_s = toInt(optarg, "--down-ms") / 1000.0;
           break;
+        case 'R':
+          robots_from = optarg;
+          break;
         case 'v':
           options.verbose = true;
           break;
@@ -157,8 +203,14 @@ int main(int argc, char** argv) {
     }
     std::fflush(stdout);
     const auto t0 = std::chrono::steady_clock::now();
+    timespec seen{};
+    auto next_follow = t0;
     while (!g_stop) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (!robots_from.empty() && std::chrono::steady_clock::now() >= next_follow) {
+        next_follow = std::chrono::steady_clock::now() + std::chrono::milliseconds(50);
+        if (followRobots(robots_from, scene, seen)) sim.setScene(scene);
+      }
       const std::chrono::duration<double> up = std::chrono::steady_clock::now() - t0;
       if (duration > 0.0 && up.count() >= duration) break;
     }
