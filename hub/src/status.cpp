@@ -171,7 +171,7 @@ std::string statusJson(const HubCore& core, const LaserFeed* laser,
       << escaped(laser->staleReason())
       << "\",\"background_ready\":" << boolText(laser->backgroundReady())
       << ",\"scans\":" << st.scans << ",\"connects\":" << st.connects
-      << ",\"disconnects\":" << st.disconnects
+      << ",\"connect_failures\":" << st.connect_failures << ",\"disconnects\":" << st.disconnects
       << ",\"checksum_errors\":" << st.decoder.checksum_errors
       << ",\"dropped_scans\":" << st.decoder.dropped_scans << ",\"tracks\":[";
     const auto& tracks = laser->tracks();

@@ -79,9 +79,9 @@ class LaserFeed {
   bool bodies_complete_ = false;
   std::vector<laser::TrackedObstacle> tracks_;
   bool stale_ = true;
-  bool applied_ = false;  ///< core has been given a list at least once
-  int warm_scans_ = 0;    ///< scans with every body known since the last outage
-  std::string reason_ = "no scan";
+  bool applied_ = false;             ///< core has been given a list at least once
+  int warm_scans_ = 0;               ///< scans with every body known since the last outage
+  std::string reason_ = "starting";  ///< (so that the first update() logs the state)
 };
 
 }  // namespace coop::hub
