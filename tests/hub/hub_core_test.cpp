@@ -334,7 +334,14 @@ TEST_F(HubCoreTest, StaleObstaclesHoldTheTeamWhenALaserFeedsThem) {
   config.hold_when_obstacles_stale = true;
   HubCore hub(config, auth, kSession);
   join(hub, 0);
-  auto got = cycle(hub, kMs, poseAt(0.2f, 0), poseAt(0.4f, 0));
+  // A laser-fed hub starts stale: the team waits (no pose yet) until the
+  // laser has delivered a list.
+  auto got = cycle(hub, kMs / 2, poseAt(0.2f, 0), poseAt(0.4f, 0));
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].flags & (wire::agreement_flags::kOk | wire::agreement_flags::kHasPose), 0);
+  EXPECT_NE(got[0].flags & wire::agreement_flags::kObstaclesStale, 0);
+  hub.setObstacles({}, false);
+  got = cycle(hub, kMs, poseAt(0.2f, 0), poseAt(0.4f, 0));
   ASSERT_EQ(got.size(), 1u);
   EXPECT_NE(got[0].flags & wire::agreement_flags::kOk, 0);
   EXPECT_NEAR(got[0].w_T_obj_d.p[0], 0.3f, 1e-6f);
@@ -350,7 +357,7 @@ TEST_F(HubCoreTest, StaleObstaclesHoldTheTeamWhenALaserFeedsThem) {
     EXPECT_NEAR(got[0].w_T_obj_d.p[0], 0.3f, 1e-6f);
     EXPECT_EQ(got[0].obstacle_count, 1);  // the last known list, flagged stale
   }
-  EXPECT_EQ(hub.stats().rounds_stale, 3u);
+  EXPECT_EQ(hub.stats().rounds_stale, 4u);  // the first round and these three
   EXPECT_TRUE(hub.faulted());
   // Fresh again: the next round averages the latest proposals.
   hub.setObstacles({}, false);
