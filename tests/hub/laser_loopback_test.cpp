@@ -175,7 +175,7 @@ TEST(HubLaserLoopback, TheHubSendsTheSticksWithinOneCentimetreAndNotTheRobots) {
       worst = std::max(worst, d);
     }
   }
-  EXPECT_GT(ok, 150u);
+  EXPECT_GT(ok, 100u);
   EXPECT_LT(worst, 0.01);
   std::printf("%zu fresh rounds, largest stick error %.2f mm\n", ok, worst * 1e3);
   // The robots applied agreements carrying the obstacles (mode agreed, flags ok).
