@@ -100,7 +100,8 @@ if [ -z "$sensor" ]; then
              "phase_s": 0, "appear_s": 3.0, "radius": 0.015}]}
 EOF
   # --robots-from: the emulated arms move as the robots report (the hub's status
-  # file), so the hub's self-filter has real moving bodies to remove.
+  # file, rewritten every 20 ms), so the hub's self-filter has real moving
+  # bodies to remove.
   "$bin/coop-scip-sim" --listen 127.0.0.1:0 --scene "$work/scene.json" \
     --robots-from "$work/hub.json" >"$work/sim.log" 2>&1 &
   pids+=($!)
@@ -119,7 +120,8 @@ key_file = coop.key
 robot_timeout_ms = 100
 stats_interval_s = 10
 status_file = hub.json
-status_interval_ms = 100
+status_interval_ms = 20
+round_log = rounds.csv
 laser_sensor = $sensor
 laser_mount_origin = $mo_x $mo_y $mo_z
 laser_mount_forward = $mf_x $mf_y $mf_z
@@ -155,7 +157,7 @@ for ((t = 1; t <= seconds; t++)); do
   done
   [ -f "$work/hub.json" ] || { echo "[$t s] waiting for the hub"; continue; }
   jq -r --arg t "$t" '
-    def f($n): (. * pow(10; $n) | round) / pow(10; $n) | tostring;
+    def f($n): (. * pow(10; $n) | round) / pow(10; $n) + 0 | tostring;  # + 0: no "-0"
     def v3: "(" + (map(f(3)) | join(", ")) + ")";
     "[\($t) s] agreed object " +
       (if .has_pose then "p=" + (.pose.p | v3) + " q=" + (.pose.q | map(f(3)) | join(" "))

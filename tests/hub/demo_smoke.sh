@@ -22,6 +22,13 @@ children_gone() {  # children_gone WORKDIR: every pid the demo started has exite
 work=$(sed -n 's/^demo: logs kept in \(.*\)$/\1/p' "$out/demo.txt")
 [ -n "$work" ] || { echo "demo_smoke: no work folder reported"; exit 1; }
 children_gone "$work"
+# The scene has one stick; the arms move (the emulator renders them where the
+# robots report them) and the hub's self-filter must keep them out of every
+# agreement: no round with more than one obstacle, and the stick in some.
+awk -F, '{ n = ($12 == "") ? 0 : split($12, a, ";"); if (n > 1) bad++; if (n == 1) one++ }
+         END { printf "demo_smoke: %d rounds with the stick, %d with more\n", one, bad;
+               exit (bad > 0 || one == 0) }' "$work/rounds.csv" ||
+  { echo "demo_smoke: a robot's body became an obstacle (or the stick never did)"; exit 1; }
 rm -rf "$work"
 grep -Eq "robot 1 coordinated .* robot 2 coordinated" "$out/demo.txt" ||
   { echo "demo_smoke: the robots were never both coordinated"; exit 1; }

@@ -41,7 +41,7 @@ void usage(std::FILE* out) {
                "  --down-ms MS              after such a drop, refuse clients for MS\n"
                "  --robots-from FILE        move the scene's robots as coop-hub's status_file\n"
                "                            says (their reported POIs and bases), re-read\n"
-               "                            every 50 ms\n"
+               "                            every 20 ms\n"
                "  --verbose                 log commands to stderr\n");
 }
 
@@ -208,7 +208,7 @@ int main(int argc, char** argv) {
     while (!g_stop) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       if (!robots_from.empty() && std::chrono::steady_clock::now() >= next_follow) {
-        next_follow = std::chrono::steady_clock::now() + std::chrono::milliseconds(50);
+        next_follow = std::chrono::steady_clock::now() + std::chrono::milliseconds(20);
         if (followRobots(robots_from, scene, seen)) sim.setScene(scene);
       }
       const std::chrono::duration<double> up = std::chrono::steady_clock::now() - t0;
