@@ -24,3 +24,8 @@ target_include_directories(coop_hub_tools INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/
 add_executable(coop-hub-bench tools/coop_hub_bench.cpp)
 target_link_libraries(coop-hub-bench PRIVATE coop::hub coop_hub_tools coop::settings)
 add_dependencies(coop-hub-bench coop-hub)
+
+# The demo's once-a-second print-out (reads the hub's and the robots' status files).
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(coop-team-status tools/coop_team_status.cpp)
+target_link_libraries(coop-team-status PRIVATE nlohmann_json::nlohmann_json coop::settings)

@@ -48,15 +48,15 @@ if [ -z "${mn_z:-}" ] || [ -n "${extra:-}" ]; then
 fi
 
 if [ -z "$bin" ]; then
-  scripts/install-deps.sh host net laser demo
+  scripts/install-deps.sh host net
   cmake --preset host >/dev/null
-  cmake --build --preset host --target coop-hub coop-robot coop-scip-sim coop-keygen
+  cmake --build --preset host --target coop-hub coop-robot coop-scip-sim coop-keygen \
+    coop-team-status
   bin=build/host/bin
 fi
-for tool in coop-hub coop-robot coop-scip-sim coop-keygen; do
+for tool in coop-hub coop-robot coop-scip-sim coop-keygen coop-team-status; do
   [ -x "$bin/$tool" ] || { echo "demo: $bin/$tool is missing" >&2; exit 1; }
 done
-command -v jq >/dev/null || { echo "demo: needs jq (scripts/install-deps.sh demo)" >&2; exit 1; }
 
 work=$(mktemp -d /tmp/coop-demo.XXXXXX)
 pids=()
@@ -155,41 +155,15 @@ for ((t = 1; t <= seconds; t++)); do
       exit 1
     fi
   done
-  [ -f "$work/hub.json" ] || { echo "[$t s] waiting for the hub"; continue; }
-  jq -r --arg t "$t" '
-    def f($n): (. * pow(10; $n) | round) / pow(10; $n) + 0 | tostring;  # + 0: no "-0"
-    def v3: "(" + (map(f(3)) | join(", ")) + ")";
-    "[\($t) s] agreed object " +
-      (if .has_pose then "p=" + (.pose.p | v3) + " q=" + (.pose.q | map(f(3)) | join(" "))
-       else "none yet" end) +
-      "  round \(.round) " +
-      (if .ok then "ok" elif .holding then "HOLDING" else "-" end) +
-      (if .obstacles_stale then " (obstacles stale: " + (.laser.stale_reason // "?") + ")"
-       else "" end),
-    "       laser: " + (if .laser.stale then "STALE" else "live" end) +
-      ", \(.laser.scans) scans; obstacles: " +
-      (if (.obstacles | length) == 0 then "none"
-       else (.obstacles | map("stick at x=" + (.p[0] | f(3)) + " z=" + (.p[2] | f(3)))
-             | join(", ")) end),
-    "       disagreement before agreement: " +
-      (if .disagreement_m == null then "n/a"
-       else ((.disagreement_m * 1000) | f(2)) + " mm, " +
-            ((.disagreement_rad * 57.29578) | f(3)) + " deg" end)
-  ' "$work/hub.json"
-  line="       robots:"
-  for id in 1 2; do
-    if [ -f "$work/robot$id.json" ]; then
-      line+=$(jq -r '"  robot \(.id) \(.state) (\(.mode), cycle \(.cycle), " +
-                     "\((.cycle_ms * 100 | round) / 100) ms)"' "$work/robot$id.json")
-    else
-      line+="  robot $id starting"
-    fi
-  done
-  echo "$line"
+  "$bin/coop-team-status" --label "$t s" "$work/hub.json" "$work/robot1.json" "$work/robot2.json"
 done
 
 echo
-echo "coop demo: done after $seconds s. Logs: hub, robots and emulator in $work (--keep keeps them)."
+if [ "$keep" -eq 1 ]; then
+  echo "coop demo: done after $seconds s."
+else
+  echo "coop demo: done after $seconds s (--keep keeps the logs of the hub, robots and emulator)."
+fi
 cat <<'EOF'
 To run it against a real Hokuyo instead of the emulator (see README.md, "The laser"):
   UST-10LX / UTM-30LX-EW over Ethernet (factory address 192.168.0.10:10940):
