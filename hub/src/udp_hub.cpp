@@ -152,6 +152,7 @@ void UdpHub::run(const std::atomic<bool>& stop) {
   const std::int64_t t0 = monotonicNs();
   const auto status_period = static_cast<std::int64_t>(config_.status_interval_s * 1e9);
   std::int64_t next_status = t0;
+  bool status_failing = false;
   if (laser_) laser_->start();
   // The newest scan (if any) becomes the obstacle list before the datagrams
   // that follow are answered.
@@ -235,8 +236,11 @@ void UdpHub::run(const std::atomic<bool>& stop) {
         writeFileAtomically(config_.status_file,
                             statusJson(*core_, laser_.get(), config_.robot_bases,
                                        static_cast<double>(now - t0) * 1e-9));
+        status_failing = false;
       } catch (const HubError& e) {
-        log_(std::string("status_file: ") + e.what());  // a full disk must not stop the hub
+        // A full disk must not stop the hub; logged once per failing streak.
+        if (!status_failing) log_(std::string("status_file: ") + e.what());
+        status_failing = true;
       }
       next_status = now + status_period;
     }
