@@ -259,6 +259,10 @@ wire::Agreement HubCore::makeAgreement(std::uint8_t flags) {
   }
   if (faulted_) a.flags |= wire::agreement_flags::kFault | wire::agreement_flags::kHolding;
   if (obstacles_stale_) a.flags |= wire::agreement_flags::kObstaclesStale;
+  // Every agreement sent while the laser is stale says the team holds, join
+  // replies included.
+  if (obstacles_stale_ && config_.hold_when_obstacles_stale)
+    a.flags |= wire::agreement_flags::kHolding | wire::agreement_flags::kFault;
   a.obstacle_count = obstacle_count_;
   a.obstacles = obstacles_;
   return a;

@@ -103,7 +103,7 @@ class LaserHubTest : public ::testing::Test {
     config.robot_timeout_ns = 300'000'000;
     config.laser.sensor = "tcp:127.0.0.1:" + std::to_string(sim->port());
     config.laser.background_scans = 0;
-    config.laser.stale_timeout_s = 0.2;
+    config.laser.stale_timeout_s = 0.3;
     config.robot_bases = {RobotBase{1, {0.0, 0.0, 0.0}}, RobotBase{2, {0.956, 0.0, 0.0}}};
     config.hold_when_obstacles_stale = true;
     hub = std::make_unique<HubCore>(config, auth, kSession);

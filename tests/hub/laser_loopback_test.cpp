@@ -104,7 +104,7 @@ class LaserTeam {
         << "\nrobot_timeout_ms = 100\nstats_interval_s = 1\nport_file = " << ws.path("hub.port")
         << "\nround_log = " << ws.path("hub.rounds") << "\nstatus_file = " << ws.path("hub.json")
         << "\nlaser_sensor = tcp:127.0.0.1:" << sim_port
-        << "\nlaser_background_scans = 0\nlaser_stale_timeout_ms = 200\n"
+        << "\nlaser_background_scans = 0\nlaser_stale_timeout_ms = 300\n"
            "robot_base = 1 0 0 0\nrobot_base = 2 0.956 0 0\n";
     hub_ = std::make_unique<hub::ChildProcess>(
         std::vector<std::string>{binary("coop-hub"), "--config", ws.path("hub.conf")},
@@ -193,18 +193,27 @@ TEST(HubLaserLoopback, ASensorDisconnectHoldsTheTeamAndItResumes) {
   LaserTeam team(ws, {{0.478, 0.0, 0.95}}, {"--disconnect-every", "60", "--down-ms", "700"}, 400);
   team.finish(20000);
   const std::vector<Round> rounds = team.rounds();
-  // ok ... stale (holding, fault) ... ok again, with the stick back.
+  // Every stale round holds (holding, fault, never the mean) ...
+  for (std::size_t k = 0; k < rounds.size(); ++k)
+    if ((rounds[k].flags & kStale) != 0) {
+      ASSERT_EQ(rounds[k].flags & (kOk | kHolding | kFault), kHolding | kFault) << "round " << k;
+    }
+  // ... and the run goes ok -> stale -> ok again with the stick back. (A
+  // robot that misses its timeout on a loaded machine makes the hub hold
+  // for it too, flags holding and fault without stale: allowed anywhere.)
   std::size_t i = 0;
   while (i < rounds.size() && (rounds[i].flags & kOk) == 0) ++i;
-  while (i < rounds.size() && (rounds[i].flags & kOk) != 0) ++i;
+  ASSERT_LT(i, rounds.size()) << "never ok\n" << team.hubLog();
+  while (i < rounds.size() && (rounds[i].flags & kStale) == 0) ++i;
   ASSERT_LT(i, rounds.size()) << "no stale phase\n" << team.hubLog();
   std::size_t stale = 0;
-  for (; i < rounds.size() && (rounds[i].flags & kOk) == 0; ++i, ++stale) {
-    EXPECT_EQ(rounds[i].flags & (kStale | kHolding | kFault), kStale | kHolding | kFault);
-  }
+  for (; i < rounds.size() && (rounds[i].flags & kOk) == 0; ++i)
+    stale += (rounds[i].flags & kStale) != 0 ? 1u : 0u;
   EXPECT_GT(stale, 20u);  // 0.7 s down at 100 rounds/s, plus the stale timeout
   std::size_t back = 0;
-  for (; i < rounds.size() && (rounds[i].flags & kOk) != 0; ++i, ++back) {
+  for (; i < rounds.size() && (rounds[i].flags & kStale) == 0; ++i) {
+    if ((rounds[i].flags & kOk) == 0) continue;
+    ++back;
     ASSERT_EQ(rounds[i].obstacles.size(), 1u);
     EXPECT_LT(planeDistance(rounds[i].obstacles[0], {0.478, 0.0, 0.95}), 0.01);
   }
