@@ -8,16 +8,13 @@ coop_add_test(test_joint_pd test_joint_pd.cpp LIBS coop::planner)
 coop_add_test(test_planner_no_heap test_planner_no_heap.cpp LIBS coop::firmware)
 target_compile_definitions(test_planner_no_heap PRIVATE EIGEN_RUNTIME_NO_MALLOC
                                                         EIGEN_INITIALIZE_MATRICES_BY_NAN)
-# -O1: the proof does not depend on optimisation, and -O3 of the guarded planner takes minutes.
-target_compile_options(test_planner_no_heap PRIVATE -UNDEBUG -O1)
+# -O0: the proof does not depend on optimisation, and optimising the guarded
+# planner (every Eigen assert live) takes many minutes.
+target_compile_options(test_planner_no_heap PRIVATE -UNDEBUG -O0)
 
 # Convergence (issue 8): the smooth law's continuity and the fast solver.
 coop_add_test(test_smooth_law test_smooth_law.cpp LIBS coop::planner)
 coop_add_test(test_fast_solver test_fast_solver.cpp LIBS coop::planner)
-coop_add_test(test_fast_solver_no_heap test_fast_solver_no_heap.cpp LIBS coop::firmware)
-target_compile_definitions(test_fast_solver_no_heap PRIVATE EIGEN_RUNTIME_NO_MALLOC
-                                                            EIGEN_INITIALIZE_MATRICES_BY_NAN)
-target_compile_options(test_fast_solver_no_heap PRIVATE -UNDEBUG -O1)
 
 # The fast solver's worst-case instruction count, printed by callgrind (Release only:
 # the count is meaningless in a sanitizer build).

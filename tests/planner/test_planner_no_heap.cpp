@@ -1,6 +1,7 @@
-// LocalOptim, the agreement and GroupOptim never touch the heap: an allocation
-// counter sees none and Eigen's runtime no-malloc guard (live: built without
-// NDEBUG) stays silent, after one warm-up call.
+// LocalOptim, the agreement and GroupOptim never touch the heap, with the
+// Euler loop and with the fast solver: an allocation counter sees none and
+// Eigen's runtime no-malloc guard (live: built without NDEBUG) stays silent,
+// after one warm-up call. One file, so the guarded planner is compiled once.
 #include <gtest/gtest.h>
 
 #include "coop/planner.hpp"
@@ -15,10 +16,12 @@ namespace {
 #endif
 
 template <typename Scalar>
-void expectNoAllocations() {
+void expectNoAllocations(Solver solver) {
   test::PaperScenario<Scalar> s;
   Params<Scalar> params;
   params.T_itr = Scalar(0.5);  // shorter horizon: same code path, quicker in the debug build
+  params.solver = solver;
+  if (solver == Solver::kFast) params.obstacle_law = ObstacleLaw::kSmooth;  // what kFast needs
   PlannerWorkspace<Scalar> ws;
   ObstacleSet<Scalar> obstacles;
   (void)obstacles.push(Obstacle<Scalar>::point(s.poiWorld(0, s.q_ready, Poi::kElbow) +
@@ -51,8 +54,10 @@ void expectNoAllocations() {
   EXPECT_TRUE(l0.q_d0.allFinite());
 }
 
-TEST(PlannerNoHeap, DoubleCycleMakesNoAllocation) { expectNoAllocations<double>(); }
-TEST(PlannerNoHeap, FloatCycleMakesNoAllocation) { expectNoAllocations<float>(); }
+TEST(PlannerNoHeap, DoubleCycleMakesNoAllocation) { expectNoAllocations<double>(Solver::kEuler); }
+TEST(PlannerNoHeap, FloatCycleMakesNoAllocation) { expectNoAllocations<float>(Solver::kEuler); }
+TEST(FastSolverNoHeap, DoubleCycleMakesNoAllocation) { expectNoAllocations<double>(Solver::kFast); }
+TEST(FastSolverNoHeap, FloatCycleMakesNoAllocation) { expectNoAllocations<float>(Solver::kFast); }
 
 }  // namespace
 }  // namespace coop
