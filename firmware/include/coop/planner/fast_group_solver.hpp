@@ -109,10 +109,11 @@ bool restoreConstraint(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar,
 
 /// One step of Alg. 2's loop at q with the parameters `params`: qdot into
 /// ws.qdot (the same arithmetic as groupOptim's Euler loop, without costs).
+/// Returns the damping mu^2.
 template <typename Scalar, typename Model>
-void coordinatedStep(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
-                     PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q,
-                     const Transform<Scalar>& b_T_obj_d, bool cold, int& switches) {
+Scalar coordinatedStep(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
+                       PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q,
+                       const Transform<Scalar>& b_T_obj_d, bool cold, int& switches) {
   constexpr int kDof = Model::kDof;
   evaluateKinematics(robot, ws, q);
   for (int j = kGroupFirstPoi; j < kPoiCount; ++j) evaluatePoi(params, ws, j, switches);
@@ -136,6 +137,7 @@ void coordinatedStep(const RobotSetup<Scalar>& robot, const Params<Scalar, Model
   ws.chol6.compute(M);
   ws.qdot = z + ws.Y * ws.chol6.solve(r);
   ws.chol.backSubstitute(ws.qdot);
+  return mu2;
 }
 
 /// The fast GroupOptim (see the header comment). Inputs validated by the caller.
@@ -164,7 +166,7 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   // constraint (x~ shrinks by (1 - K_trp dt)^n: to 4 % for the paper's gains).
   prepare(params, robot, w_obstacles, ws);
   for (int k = 0; k < kFastGroupApproachSteps; ++k) {
-    coordinatedStep(robot, params, ws, q, b_T_obj_d, k == 0, result.convergence.switches);
+    (void)coordinatedStep(robot, params, ws, q, b_T_obj_d, k == 0, result.convergence.switches);
     result.clamped = integrateClamped(ws, kFastGroupApproachDt<Scalar>, q) || result.clamped;
   }
   prepare(pe, robot, w_obstacles, ws);
@@ -258,20 +260,7 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   // The coordinated step of Alg. 2 at the result, with the original
   // parameters: how far the paper's loop would still move from here.
   prepare(params, robot, w_obstacles, ws);
-  const Scalar mu2 =
-      groupResidual(robot, params, params, ws, q, no_lambda, b_T_obj_d, scratch_switches, F);
-  ws.chol.compute(ws.A);
-  ws.Y = ws.J_obj.transpose();
-  ws.chol.forwardSubstitute(ws.Y);
-  Joints zt = ws.b;
-  ws.chol.forwardSubstitute(zt);
-  Mat6<Scalar> M = Mat6<Scalar>::Zero();
-  addGramLower<Scalar, kDof, 6>(ws.Y, M);
-  M.diagonal().array() += mu2;
-  ws.chol6.compute(M);
-  const Vec6<Scalar> lambda_step = ws.chol6.solve(ws.xdot - ws.Y.transpose() * zt);
-  ws.qdot = zt + ws.Y * lambda_step;
-  ws.chol.backSubstitute(ws.qdot);
+  const Scalar mu2 = coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch_switches);
   if (!q.allFinite() || !ws.qdot.allFinite()) return Status::kNonFinite;
   result.damped = mu2 > Scalar(0);
   result.limit_active = ws.lim_w.maxCoeff() > Scalar(0) || result.clamped;
