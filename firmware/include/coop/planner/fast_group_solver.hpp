@@ -18,9 +18,9 @@
 //     hump of P it slides down, and on the way there it also drifts along the
 //     curve. So the solver first runs kFastGroupApproachSteps coarse Euler steps
 //     of Alg. 2 itself (kFastGroupApproachDt each: 1 s of the flow, in which x~
-//     shrinks to 4 % for K_trp = 3). Without them, 7 of 1236 random robots
-//     (none of the paper cases) projected onto the far side of a hump and
-//     found the neighbouring minimum; with them, none.
+//     shrinks to 4 % for K_trp = 3). Without them, 7 of 1200 random robots
+//     (CONVERGENCE.md; none of the paper cases) projected onto the far side
+//     of a hump and found the neighbouring minimum; with them, none.
 //  1. Restoration: Gauss-Newton steps q += J^T (J J^T)^-1 x~ (minimum norm)
 //     put q on the curve (kFastGroupProjections after the approach, then
 //     kFastGroupRestorations after every trial step).
