@@ -6,6 +6,4 @@ set(COOP_QEMU_MACHINE mps2-an386)
 set(COOP_QEMU_CPU cortex-m4)
 set(COOP_TARGET_SCALAR float)
 set(COOP_TARGET_CLOCK_MHZ 168)
-# -Os: at -O2 the float image is 66 012 B, over the 64 KiB flash budget.
-set(COOP_BARE_METAL_OPT -Os)
 include(${CMAKE_CURRENT_LIST_DIR}/arm-none-eabi-common.cmake)

@@ -24,9 +24,18 @@ constexpr bool kIsDouble = sizeof(Scalar) == sizeof(double);
 constexpr std::size_t kValues = coop::targets::cycleValueCount();
 // Issue 6: double targets reproduce the host to 1e-9 rad, float within 1e-3
 // rad. A float target is compared with the host's float run of the same
-// planner (kCycleValuesFloat); its distance to the double run is printed too:
-// that one is the planner's float-vs-double difference, not the target's.
+// planner (kCycleValuesFloat); the planner's own float-vs-double difference is
+// printed by the host test ReferenceValues (it is not the target's).
 constexpr double kJointTolerance = kIsDouble ? 1e-9 : 1e-3;
+
+// Only the reference of this image's scalar is linked (1.5 KB of flash each).
+const auto& referenceCycle(std::size_t i) {
+  if constexpr (kIsDouble) {
+    return coop::targets::reference::kCycleValues[i];
+  } else {
+    return coop::targets::reference::kCycleValuesFloat[i];
+  }
+}
 
 // The planner's objects live in static storage: their size is static RAM.
 State g_state;
@@ -84,9 +93,7 @@ int imageMain() {
     const coop::targets::CycleStatus st = coop::targets::runCycle(g_state, probe);
     coop::targets::flattenCycle(g_state, g_values);
 
-    const auto& expected = kIsDouble ? coop::targets::reference::kCycleValues[i]
-                                     : coop::targets::reference::kCycleValuesFloat[i];
-    const auto& expected_double = coop::targets::reference::kCycleValues[i];
+    const auto& expected = referenceCycle(i);
     static_assert(coop::targets::reference::kCycleValues[0].size() == kValues,
                   "reference header out of date");
     double joint_diff = 0.0;
@@ -96,12 +103,6 @@ int imageMain() {
       if (d > joint_diff) joint_diff = d;
     }
     const double any_diff = coop::targets::maxAbsDifference(g_values, expected.data(), kValues);
-    double double_joint_diff = 0.0;
-    for (std::size_t k = 0; k < kValues; ++k) {
-      if (!coop::targets::isJointValue(k)) continue;
-      const double d = coop::targets::maxAbsDifference(&g_values[k], &expected_double[k], 1);
-      if (d > double_joint_diff) double_joint_diff = d;
-    }
     const bool ok = st.ok() && joint_diff <= kJointTolerance;
     all_ok = all_ok && ok;
     if (joint_diff > worst_joint) worst_joint = joint_diff;
@@ -128,13 +129,6 @@ int imageMain() {
         .scientific(any_diff, 3)
         .text(ok ? "  ok" : "  FAILED")
         .newline();
-    if (!kIsDouble) {
-      console()
-          .text("  max |target - host double|: joints ")
-          .scientific(double_joint_diff, 3)
-          .text(" rad (float vs double, informative)")
-          .newline();
-    }
   }
   console()
       .text("worst |target - host| joints ")

@@ -30,7 +30,11 @@ Status groupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& 
                                    validateTransform(w_T_obj_d), validateObstacles(w_obstacles)});
   if (input != Status::kOk) return input;
   if (params.solver == Solver::kFast) {
+#if defined(COOP_PLANNER_NO_FAST_SOLVER)
+    return Status::kInvalidArgument;  // left out of this build (flash-constrained images)
+#else
     return detail::fastGroupOptim(robot, params, ws, q_now, w_T_obj_d, w_obstacles, out);
+#endif
   }
 
   detail::prepare(params, robot, w_obstacles, ws);

@@ -7,6 +7,7 @@
 #include <array>
 
 #include "coop/kinematics/forward_kinematics.hpp"
+#include "coop/kinematics/sincos.hpp"
 #include "coop/planner/robot_setup.hpp"
 
 namespace coop {
@@ -20,9 +21,14 @@ Transform<Scalar> paperBase(int robot, int count) {
   constexpr double kPi = 3.14159265358979323846;
   const double centre = kPaperRobot2X / 2.0;
   const double angle = kPi + 2.0 * kPi * robot / count;  // robot 0 at angle pi: the origin
+  // coop's own sin/cos (sincos.hpp), not libm's: libm's double sin/cos would
+  // add 4.5 KB to a float Cortex-M4F image that needs them nowhere else.
+  double sin_angle = 0.0;
+  double cos_angle = 1.0;
+  sinCos(angle, sin_angle, cos_angle);
   Transform<Scalar> w_T_b;
-  w_T_b.p = Vec3<Scalar>(Scalar(centre + centre * std::cos(angle)),
-                         Scalar(centre * std::sin(angle)), Scalar(0));
+  w_T_b.p = Vec3<Scalar>(Scalar(centre + centre * cos_angle), Scalar(centre * sin_angle),
+                         Scalar(0));
   // Each base faces the centre: its x axis points at (centre, 0, 0).
   w_T_b.R = rotZ<Scalar>(Scalar(angle + kPi));
   if (robot == 0) w_T_b = Transform<Scalar>::identity();  // exact origin for robot 1
