@@ -1,14 +1,13 @@
 #!/usr/bin/env bash
 # The test command: installs what is missing, then configures, builds and runs
-# every test of every preset (host Release, host with sanitizers, and the
-# cross targets under emulation). Usage: scripts/test.sh [PRESET ...]
+# every test of the default presets: host (Release), host-debug (ASan+UBSan),
+# and the bare-metal cortex-m7 and cortex-m4f images under qemu-system-arm.
+# The Linux cross targets run on request: scripts/test.sh aarch64 armhf.
+# Usage: scripts/test.sh [PRESET ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 presets=("$@")
-# The cross presets (aarch64 armhf cortex-m7 cortex-m4f) run when named:
-# scripts/test.sh aarch64 cortex-m7. They are not in the default set yet (see
-# the README's "Cross-compiling" section for their state).
-[ ${#presets[@]} -gt 0 ] || presets=(host host-debug)
+[ ${#presets[@]} -gt 0 ] || presets=(host host-debug cortex-m7 cortex-m4f)
 groups=(host laser net bench)
 for p in "${presets[@]}"; do
   case "$p" in host | host-debug) ;; *) groups+=(cross) ;; esac
