@@ -10,7 +10,11 @@ presets=("$@")
 [ ${#presets[@]} -gt 0 ] || presets=(host host-debug cortex-m7 cortex-m4f)
 groups=(host laser net bench)
 for p in "${presets[@]}"; do
-  case "$p" in host | host-debug) ;; *) groups+=(cross) ;; esac
+  case "$p" in
+    host | host-debug) ;;
+    cortex-m*) groups+=(baremetal) ;;
+    *) groups+=(cross) ;;
+  esac
 done
 scripts/install-deps.sh "${groups[@]}"
 for p in "${presets[@]}"; do
