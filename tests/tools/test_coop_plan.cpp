@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -24,8 +25,10 @@ struct ProcessResult {
 
 // Runs a command with `input` on stdin; captures stdout and stderr.
 ProcessResult runProcess(const std::string& command, const std::string& input) {
-  const std::string in_file = testing::TempDir() + "/coop_plan_in.json";
-  const std::string err_file = testing::TempDir() + "/coop_plan_err.txt";
+  // Per process: ctest runs the tests of this file in parallel processes.
+  const std::string stem = testing::TempDir() + "/coop_plan_" + std::to_string(getpid());
+  const std::string in_file = stem + "_in.json";
+  const std::string err_file = stem + "_err.txt";
   std::ofstream(in_file) << input;
   ProcessResult r;
   FILE* pipe = popen((command + " < " + in_file + " 2> " + err_file).c_str(), "r");
