@@ -1,5 +1,7 @@
 # Benchmark smoke run and the constant-instruction-count check (host only).
-if(CMAKE_CROSSCOMPILING OR NOT TARGET coop-bench)
+# Release only: under the sanitizers the NLopt peers' thousands of evaluations
+# take minutes, and valgrind cannot run sanitizer builds.
+if(CMAKE_CROSSCOMPILING OR NOT TARGET coop-bench OR COOP_SANITIZE)
   return()
 endif()
 # A few iterations of every benchmark; coop-bench exits with 1 when a peer's
@@ -9,10 +11,6 @@ add_test(NAME bench_smoke
          COMMAND coop-bench --calls=20 --worst-case=200 --benchmark_min_time=0.0001
                  --benchmark_filter=. --report=${CMAKE_CURRENT_BINARY_DIR}/smoke_report.json)
 set_tests_properties(bench_smoke PROPERTIES TIMEOUT 300)
-# valgrind cannot run sanitizer builds; the count is a property of the Release build.
-if(COOP_SANITIZE)
-  return()
-endif()
 add_test(NAME planner_instruction_count
          COMMAND ${CMAKE_COMMAND} -DICOUNT=$<TARGET_FILE:coop-icount>
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/icount -P ${CMAKE_CURRENT_SOURCE_DIR}/icount.cmake)
