@@ -1,8 +1,10 @@
 # Counts the instructions of detail::fastLocalOptim and detail::fastGroupOptim
 # with callgrind for two obstacle positions and prints them; fails when the
 # count depends on the input by more than 1 % (it should not at all: fixed
-# iterations, every trial evaluated). -D EXE=... -D VALGRIND=... -D OUT=dir
-foreach(variant 0 5)
+# iterations, every trial evaluated). Variant d: GroupOptim on its damped path,
+# which must not cost more than the undamped one (the stated worst case).
+# -D EXE=... -D VALGRIND=... -D OUT=dir
+foreach(variant 0 5 d)
   foreach(fn fastLocalOptim fastGroupOptim)
     set(file ${OUT}/callgrind.${fn}.${variant}.out)
     execute_process(
@@ -30,3 +32,23 @@ foreach(fn fastLocalOptim fastGroupOptim)
   endif()
   message(STATUS "worst case of ${fn}: ${count_${fn}_0} instructions (variation ${diff})")
 endforeach()
+# The undamped path's worst case adds the polish of a result that came out damped.
+set(file ${OUT}/callgrind.polish.out)
+execute_process(
+  COMMAND ${VALGRIND} --tool=callgrind --callgrind-out-file=${file} --collect-atstart=no
+          "--toggle-collect=*polishFixedPoint*" ${EXE} p
+  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "valgrind failed (${rc}): ${err}")
+endif()
+file(STRINGS ${file} summary REGEX "^(summary|totals):")
+list(GET summary 0 line)
+string(REGEX MATCH "[0-9]+" polish "${line}")
+math(EXPR worst "${count_fastGroupOptim_0} + ${polish}")
+message(STATUS "fastGroupOptim: undamped path ${count_fastGroupOptim_0}, + polish ${polish} "
+               "= ${worst}; damped path ${count_fastGroupOptim_d} instructions")
+if(count_fastGroupOptim_d GREATER worst)
+  message(FATAL_ERROR "fastGroupOptim: the damped path (${count_fastGroupOptim_d}) costs more "
+                      "than the stated worst case (${worst})")
+endif()
+message(STATUS "worst case of fastGroupOptim: ${worst} instructions")

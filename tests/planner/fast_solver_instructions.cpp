@@ -1,7 +1,11 @@
 // One fast LocalOptim and one fast GroupOptim call on the paper's set-up with an
 // obstacle by the wrist, for callgrind (fast_solver_instructions.cmake): the
 // fast solver always runs fast_iterations Newton iterations with every trial
-// point evaluated, so this count is its worst case.
+// point evaluated, so this count is its worst case. Argument: a digit moves the
+// obstacle by that many cm; "d" starts GroupOptim near a singularity instead
+// (joint 4 at -0.4 rad, the agreement 5 cm away), where it takes the damped path;
+// "p" also runs the polish of an undamped result that came out damped
+// (detail::polishFixedPoint, kFastGroupPolishIterations), to add to the count.
 #include <cstdio>
 
 #include "coop/planner.hpp"
@@ -18,7 +22,8 @@ int main(int argc, char** argv) {
   KinematicsData<double> kin;
   forwardKinematics(kin, q);
   ObstacleSet<double> obstacles;
-  const double dz = argc > 1 ? 0.10 + 0.01 * (argv[1][0] - '0') : 0.10;
+  const bool digit = argc > 1 && argv[1][0] >= '0' && argv[1][0] <= '9';
+  const double dz = digit ? 0.10 + 0.01 * (argv[1][0] - '0') : 0.10;
   (void)obstacles.push(Obstacle<double>::point(
       robots[0].w_T_b.act(kin.frames[std::size_t(PandaModel::kWristFrame)].p) +
       Vec3<double>(0.05, 0.0, dz)));
@@ -26,7 +31,26 @@ int main(int argc, char** argv) {
   LocalResult<double> local;
   GroupResult<double> group;
   const Status a = localOptim(robots[0], p, ws, q, w_T_obj, obstacles, local);
-  const Status b = groupOptim(robots[0], p, ws, q, local.w_T_obj_d0, obstacles, group);
+  Status b = Status::kOk;
+  if (argc > 1 && argv[1][0] == 'd') {
+    JointVector<double> q_stretched;
+    q_stretched << 0.0, 0.5, 0.0, -0.4, 0.0, 1.0, 0.785;
+    forwardKinematics(kin, q_stretched);
+    Transform<double> agreed = robots[0].w_T_b * objectPose(kin, robots[0].ee_T_obj);
+    agreed.p.x() += 0.05;
+    b = groupOptim(robots[0], p, ws, q_stretched, agreed, ObstacleSet<double>(), group);
+    std::printf("damped start: result damped %d\n", int(group.damped));
+    if (!group.damped) return 1;
+  } else {
+    b = groupOptim(robots[0], p, ws, q, local.w_T_obj_d0, obstacles, group);
+  }
+  if (argc > 1 && argv[1][0] == 'p') {
+    detail::prepare(p, robots[0], obstacles, ws);
+    JointVector<double> q_polished = group.q_d;
+    (void)detail::polishFixedPoint(robots[0], p, ws, robots[0].w_T_b.inverse() * local.w_T_obj_d0,
+                                   detail::kFastGroupPolishIterations, q_polished);
+    std::printf("polish moved the result by %.3g rad\n", (q_polished - group.q_d).norm());
+  }
   std::printf("local %s (%d iterations), group %s (%d iterations)\n", toString(a),
               local.convergence.steps, toString(b), group.convergence.steps);
   return a == Status::kOk && b == Status::kOk ? 0 : 1;

@@ -177,6 +177,65 @@ TEST(FastSolver, GroupOptimMeetsTheKktConditionsBelowTheStartPotentialAndMatches
   EXPECT_EQ(compared, 12);  // all 12 long Euler runs have converged (measured)
 }
 
+/// Where sigma_min(J_obj) < damping_sigma the Euler loop stops off the
+/// agreed pose, at qdot = 0 with the damped multiplier (x~ = mu^2 lambda /
+/// K_trp). Near-stretched starts (joint 4 at -0.25 and -0.4 rad, the elbow
+/// almost straight) with the agreement moved by up to 10 cm along x: the fast
+/// solver must find that damped fixed point, where the long Euler run has
+/// converged to it.
+TEST(FastSolver, GroupOptimReachesTheDampedFixedPointNearASingularity) {
+  PaperScenario<> s;
+  const RobotSetup<double>& robot = s.robots[0];
+  const Params<double> fast = smoothParams(Solver::kFast);
+  const Params<double> euler50 = smoothParams(Solver::kEuler, 50.0);
+  PlannerWorkspace<double> ws;
+  const ObstacleSet<double> none;
+  int compared = 0;
+  for (const double q2 : {0.0, 0.5}) {
+    for (const double q4 : {-0.25, -0.4}) {
+      for (const double dx : {0.0, 0.02, 0.05, 0.1}) {
+        JointVector<double> q;
+        q << 0.0, q2, 0.0, q4, 0.0, 1.0, 0.785;
+        KinematicsData<double> kin;
+        forwardKinematics(kin, q);
+        Transform<double> agreed = robot.w_T_b * objectPose(kin, robot.ee_T_obj);
+        agreed.p.x() += dx;
+        SCOPED_TRACE("q2 " + std::to_string(q2) + " q4 " + std::to_string(q4) + " dx " +
+                     std::to_string(dx));
+        GroupResult<double> f;
+        GroupResult<double> e;
+        ASSERT_EQ(groupOptim(robot, fast, ws, q, agreed, none, f), Status::kOk);
+        ASSERT_EQ(groupOptim(robot, euler50, ws, q, agreed, none, e), Status::kOk);
+        EXPECT_TRUE(f.damped);
+        ASSERT_LT(e.convergence.last_qdot, 1e-8);  // the long run has converged (measured)
+        // The damped stationarity, independent of the solver: with lambda from
+        // the constraint rows (K_trp x~ = mu^2 lambda), Theta + J^T lambda = 0.
+        PlannerWorkspace<double> check;
+        detail::prepare(fast, robot, none, check);
+        Eigen::Matrix<double, 13, 1> F;
+        int switches = 0;
+        const Transform<double> b_T_obj_d = robot.w_T_b.inverse() * agreed;
+        const Vec6<double> no_lambda = Vec6<double>::Zero();
+        const double mu2 = detail::groupResidual(robot, fast, fast, check, f.q_d, no_lambda,
+                                                 b_T_obj_d, switches, F);
+        ASSERT_GT(mu2, 0.0);
+        const Vec6<double> lambda = check.xdot / mu2;
+        const double force = (check.b + check.J_obj.transpose() * lambda).norm();
+        std::printf(
+            "q2 %.1f q4 %.2f dx %.2f: mu^2 %.3g, |Theta + J^T lambda| %.3g, |x~| %.3g, "
+            "|q_fast - q_euler50| %.3g rad\n",
+            q2, q4, dx, mu2, force, check.xdot.norm() / fast.K_trp(0, 0),
+            (f.q_d - e.q_d).cwiseAbs().maxCoeff());
+        EXPECT_LT(force, 1e-8 * (1.0 + check.b.norm()));
+        EXPECT_LT(f.convergence.last_qdot, 1e-8);
+        EXPECT_LT((f.q_d - e.q_d).cwiseAbs().maxCoeff(), 1e-4);
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 16);
+}
+
 TEST(FastSolver, NeedsTheSmoothLawAndABoundedIterationCount) {
   PaperScenario<> s;
   PlannerWorkspace<double> ws;

@@ -42,16 +42,33 @@
 // So every accepted iterate is on the curve and P only decreases along them
 // (to rounding);
 // the result is the local minimum the Euler flow reaches from the same side.
+//  4. Polish: Newton steps on the fixed point of the loop itself, qdot(q) = 0
+//     with qdot Alg. 2's coordinated step (damping included, the original
+//     parameters), the Jacobian by forward differences; each takes the
+//     longest of a fixed set of fractions that reduces |qdot|, or, where none
+//     does (a kink of the damping rule), one Euler step of the loop. After
+//     steps 1-3 there are kFastGroupPolishIterations of them, only where
+//     their result is damped (the approach ended undamped, the point on the
+//     curve is not): elsewhere qdot = 0 there already.
+// The damped path. Where the 6x6 inverse is damped (sigma_min(J_obj) <
+// damping_sigma) the loop stops off the curve, at x~ = mu^2 lambda / K_trp,
+// where steps 1-3 would not go. So when the approach ends damped, the solver
+// runs as many approach steps again and then kFastGroupDampedIterations
+// polish steps instead of steps 1-3 (result.damped tells that the result is
+// damped). Measured on 32 near-stretched starts (CONVERGENCE.md): 31 reach
+// the 50 s Euler run's result to 5e-10 rad; one, with joint 4 within 0.01 rad
+// of its limit, stops 0.65 rad away with |qdot| = 0.085, which last_qdot
+// reports.
 //
 // Cost: the approach steps, then params.fast_iterations iterations that each
 // evaluate the same terms (the system at q, two difference points, every
-// trial with its restoration), unless early_exit_qdot > 0 stops them.
+// trial with its restoration), unless early_exit_qdot > 0 stops them, and the
+// polish steps where that result is damped; or, on the damped path, the
+// approach steps twice and kFastGroupDampedIterations polish steps.
+// fast_solver_instructions.cmake counts each part.
 // Results: convergence.steps = iterations whose start was not stationary (KKT
 // residual above fastTolerance (1 + |Theta|)), last_qdot = |qdot| of Alg. 2's
-// step at the result with the original parameters. Where the 6x6 inverse is
-// damped (sigma_min(J_obj) < damping_sigma) the Euler loop stops at
-// x~ = mu^2 lambda / K_trp instead; this solver still solves x~ = 0 there
-// (result.damped tells).
+// step at the result with the original parameters.
 
 #include "coop/planner/damping.hpp"
 #include "coop/planner/fast_solver.hpp"
@@ -77,6 +94,20 @@ constexpr Scalar fastGroupFraction(int k) {
 /// Longest joint move of one step along the constraint [rad].
 template <typename Scalar>
 inline constexpr Scalar kFastGroupTrustRegion = Scalar(0.25);
+
+/// Newton steps on the Euler loop's fixed point qdot(q) = 0 at the end of
+/// the undamped path, and in the damped path (after as many approach steps again).
+inline constexpr int kFastGroupPolishIterations = 2;
+inline constexpr int kFastGroupDampedIterations = 10;
+/// The Euler step [s] the damped path takes where no Newton fraction reduces |qdot|.
+template <typename Scalar>
+inline constexpr Scalar kFastGroupFallbackDt = Scalar(0.05);
+/// Trial fractions of a polish step, decreasing.
+inline constexpr int kFastGroupPolishTrials = 3;
+template <typename Scalar>
+constexpr Scalar fastPolishFraction(int k) {
+  return k == 0 ? Scalar(1) : k == 1 ? Scalar(0.5) : Scalar(0.25);
+}
 
 /// Central-difference step along the unit tangent [rad].
 template <typename Scalar>
@@ -140,6 +171,66 @@ Scalar coordinatedStep(const RobotSetup<Scalar>& robot, const Params<Scalar, Mod
   return mu2;
 }
 
+/// Step 4 of the header comment: Newton steps on qdot(q) = 0, qdot the
+/// coordinated step of Alg. 2 (coordinatedStep, damping included) with the
+/// original parameters; ws must be prepared with them. Overwrites the
+/// workspace's kinematics and terms. Returns true when a clamp engaged.
+template <typename Scalar, typename Model>
+bool polishFixedPoint(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
+                      PlannerWorkspace<Scalar, Model>& ws, const Transform<Scalar>& b_T_obj_d,
+                      int iterations, JointVector<Scalar, Model>& q) {
+  constexpr int kDof = Model::kDof;
+  using Joints = JointVector<Scalar, Model>;
+  using MatJ = Eigen::Matrix<Scalar, kDof, kDof>;
+  const Scalar h = fastDifferenceStep<Scalar>();
+  int scratch = 0;
+  (void)coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch);
+  Joints v = ws.qdot;
+  bool clamped = false;
+  for (int it = 0; it < iterations; ++it) {
+    MatJ dv;
+    for (int i = 0; i < kDof; ++i) {
+      // Forward differences, away from the upper limit.
+      const Scalar step = h * std::max(Scalar(1), std::abs(q(i)));
+      const Scalar di = q(i) + step <= ws.q_hi(i) ? step : -step;
+      Joints qi = q;
+      qi(i) += di;
+      (void)coordinatedStep(robot, params, ws, qi, b_T_obj_d, true, scratch);
+      dv.col(i) = (ws.qdot - v) / di;
+    }
+    const Joints delta = -dv.partialPivLu().solve(v);
+    Joints next_q = q;
+    Joints next_v = v;
+    bool next_clamped = false;
+    bool taken = false;
+    for (int k = 0; k < kFastGroupPolishTrials; ++k) {
+      const Scalar alpha = fastPolishFraction<Scalar>(k);
+      const Joints free = q + alpha * delta;
+      const Joints trial = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+      (void)coordinatedStep(robot, params, ws, trial, b_T_obj_d, true, scratch);
+      const bool ok =
+          !taken && delta.allFinite() && ws.qdot.allFinite() && ws.qdot.norm() < v.norm();
+      next_q = ok ? trial : next_q;
+      next_v = ok ? Joints(ws.qdot) : next_v;
+      next_clamped = ok ? (trial - free).cwiseAbs().maxCoeff() > Scalar(0) : next_clamped;
+      taken = taken || ok;
+    }
+    if (!taken) {
+      // No fraction reduced |qdot| (a kink of the damping or a limit ramp):
+      // one Euler step of the loop itself, which always heads for its fixed point.
+      const Joints free = q + kFastGroupFallbackDt<Scalar> * v;
+      next_q = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+      next_clamped = (next_q - free).cwiseAbs().maxCoeff() > Scalar(0);
+      (void)coordinatedStep(robot, params, ws, next_q, b_T_obj_d, true, scratch);
+      next_v = ws.qdot;
+    }
+    q = next_q;
+    v = next_v;
+    clamped = clamped || next_clamped;
+  }
+  return clamped;
+}
+
 /// The fast GroupOptim (see the header comment). Inputs validated by the caller.
 template <typename Scalar, typename Model>
 Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
@@ -165,16 +256,28 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   // The approach: Alg. 2's own flow, in coarse steps, until it is close to the
   // constraint (x~ shrinks by (1 - K_trp dt)^n: to 4 % for the paper's gains).
   prepare(params, robot, w_obstacles, ws);
+  Scalar approach_mu2 = Scalar(0);
   for (int k = 0; k < kFastGroupApproachSteps; ++k) {
-    (void)coordinatedStep(robot, params, ws, q, b_T_obj_d, k == 0, result.convergence.switches);
+    approach_mu2 =
+        coordinatedStep(robot, params, ws, q, b_T_obj_d, k == 0, result.convergence.switches);
+    result.clamped = integrateClamped(ws, kFastGroupApproachDt<Scalar>, q) || result.clamped;
+  }
+  // Damped where the approach ends: the fixed point is off the curve, so the
+  // damped path (step 4 of the header comment) replaces steps 1-3.
+  const bool damped_path = approach_mu2 > Scalar(0);
+  for (int k = 0; damped_path && k < kFastGroupApproachSteps; ++k) {
+    (void)coordinatedStep(robot, params, ws, q, b_T_obj_d, false, result.convergence.switches);
     result.clamped = integrateClamped(ws, kFastGroupApproachDt<Scalar>, q) || result.clamped;
   }
   prepare(pe, robot, w_obstacles, ws);
-  result.clamped =
-      restoreConstraint(robot, ws, b_T_obj_d, kFastGroupProjections, q) || result.clamped;
+  const int newton_iterations = damped_path ? 0 : params.fast_iterations;
+  if (!damped_path) {
+    result.clamped =
+        restoreConstraint(robot, ws, b_T_obj_d, kFastGroupProjections, q) || result.clamped;
+  }
   Scalar P = potential(robot, pe, ws, q, b_T_obj_d, kGroupFirstPoi, false);
 
-  for (int it = 0; it < params.fast_iterations; ++it) {
+  for (int it = 0; it < newton_iterations; ++it) {
     // The terms at q: Theta in ws.b, J_obj, xdot = K_trp x~.
     (void)groupResidual(robot, pe, params, ws, q, no_lambda, b_T_obj_d, result.convergence.switches,
                         F);
@@ -258,9 +361,15 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   }
 
   // The coordinated step of Alg. 2 at the result, with the original
-  // parameters: how far the paper's loop would still move from here.
+  // parameters: how far the paper's loop would still move from here. Where
+  // the result is damped, the polish moves it to the loop's damped fixed point.
   prepare(params, robot, w_obstacles, ws);
-  const Scalar mu2 = coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch_switches);
+  Scalar mu2 = coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch_switches);
+  if (damped_path || mu2 > Scalar(0)) {
+    const int polish = damped_path ? kFastGroupDampedIterations : kFastGroupPolishIterations;
+    result.clamped = polishFixedPoint(robot, params, ws, b_T_obj_d, polish, q) || result.clamped;
+    mu2 = coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch_switches);
+  }
   if (!q.allFinite() || !ws.qdot.allFinite()) return Status::kNonFinite;
   result.damped = mu2 > Scalar(0);
   result.limit_active = ws.lim_w.maxCoeff() > Scalar(0) || result.clamped;
