@@ -1,3 +1,7 @@
 # Host-only tools: demos, the coop-plan JSON tool, benchmarks.
 add_subdirectory(tools)
-add_subdirectory(bench)
+# The benchmarks and their peers (KDL, NLopt) only run in optimised builds:
+# the sanitizer build leaves them out (tests/bench skips itself there too).
+if(NOT COOP_SANITIZE)
+  add_subdirectory(bench)
+endif()

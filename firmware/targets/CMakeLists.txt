@@ -18,7 +18,9 @@ endif()
 
 # One coordinated cycle per scenario: callgrind's count on the host, and the
 # phase counts under qemu-user on the Linux targets.
-if(COOP_HAVE_PLANNER AND NOT COOP_BARE_METAL)
+# Both tools only compute numbers (valgrind and qemu count their
+# instructions), so the sanitizer build leaves them out.
+if(COOP_HAVE_PLANNER AND NOT COOP_BARE_METAL AND NOT COOP_SANITIZE)
   add_executable(coop-cycle-probe reference/cycle_probe.cpp)
   target_link_libraries(coop-cycle-probe PRIVATE coop::targets coop::settings)
   if(CMAKE_CROSSCOMPILING AND COOP_BUILD_TESTS)
@@ -31,7 +33,7 @@ if(COOP_HAVE_PLANNER AND NOT COOP_BARE_METAL)
   endif()
 endif()
 
-if(NOT CMAKE_CROSSCOMPILING)
+if(NOT CMAKE_CROSSCOMPILING AND NOT COOP_SANITIZE)
   # Host tool that prints common/include/coop/targets/reference_values.hpp.
   add_executable(coop-reference-values reference/make_reference_values.cpp)
   target_link_libraries(coop-reference-values PRIVATE coop::targets coop::settings)

@@ -64,17 +64,26 @@ Params<double> smoothParams(double horizon) {
   return p;
 }
 
+/// The smooth law with the fast solver (its default iteration cap).
+Params<double> fastParams() {
+  Params<double> p = smoothParams(5.0);
+  p.solver = Solver::kFast;
+  return p;
+}
+
 /// Everything checked and measured before the timing runs, per scenario.
 struct Accuracy {
   std::string scenario;
-  double kdl_local = 0, kdl_group = 0;        // |q_kdl - q_coop|_inf [rad]
-  double coarse_local = 0, coarse_group = 0;  // |q_coarse - q_default|_inf [rad]
-  double float_local = 0, float_group = 0;    // |q_float - q_double|_inf [rad]
-  double coop5_to_fixed = 0;                  // coop 5 s (smooth law) to the fixed point [rad]
-  double coop_horizon_needed = 0;             // [s] for 1e-4
-  double grad_fd_error = 0;                   // max |grad_fd P + b| over test points
-  double b_at_fixed_point = 0;                // |b(q*)|_inf
-  double grad_fd_at_fixed_point = 0;          // |grad_fd P(q*)|_inf
+  double kdl_local = 0, kdl_group = 0;                // |q_kdl - q_coop|_inf [rad]
+  double kdl_smooth_local = 0, kdl_smooth_group = 0;  // the same on the smooth law
+  double coarse_local = 0, coarse_group = 0;          // |q_coarse - q_default|_inf [rad]
+  double float_local = 0, float_group = 0;            // |q_float - q_double|_inf [rad]
+  double coop5_to_fixed = 0;          // coop 5 s (smooth law) to the fixed point [rad]
+  double fast_to_fixed = 0;           // coop's fast solver to the fixed point [rad]
+  double coop_horizon_needed = 0;     // [s] for 1e-4
+  double grad_fd_error = 0;           // max |grad_fd P + b| over test points
+  double b_at_fixed_point = 0;        // |b(q*)|_inf
+  double grad_fd_at_fixed_point = 0;  // |grad_fd P(q*)|_inf
   struct Nlopt {
     std::string name;
     double xtol = 0;  // the loosest xtol_abs that reaches the optimum within 1e-4
@@ -101,6 +110,16 @@ bool checkScenario(const Scenario<double>& s, Accuracy& acc) {
   acc.kdl_local = maxAbs(kdl.localOptim(s.q_now, s.w_T_goal, s.obstacles), q_local);
   acc.kdl_group = maxAbs(kdl.groupOptim(s.q_now, s.w_T_goal, s.obstacles), q_group);
   ok = ok && acc.kdl_local < kMatchTolerance && acc.kdl_group < kMatchTolerance;
+  // The same on the smooth law, where the position-level optimum is well defined.
+  const Params<double> smooth = smoothParams(5.0);
+  KdlPlanner kdl_smooth(s.robot, smooth);
+  acc.kdl_smooth_local =
+      maxAbs(kdl_smooth.localOptim(s.q_now, s.w_T_goal, s.obstacles), runLocal(s, smooth, ws, st));
+  ok = ok && st == Status::kOk;
+  acc.kdl_smooth_group =
+      maxAbs(kdl_smooth.groupOptim(s.q_now, s.w_T_goal, s.obstacles), runGroup(s, smooth, ws, st));
+  ok = ok && st == Status::kOk;
+  ok = ok && acc.kdl_smooth_local < kMatchTolerance && acc.kdl_smooth_group < kMatchTolerance;
 
   const Params<double> coarse = coarseStepParams<double>();
   acc.coarse_local = maxAbs(runLocal(s, coarse, ws, st), q_local);
@@ -136,6 +155,8 @@ bool checkScenario(const Scenario<double>& s, Accuracy& acc) {
   ok = ok && acc.grad_fd_error < 1e-6 && acc.grad_fd_at_fixed_point < 1e-6;
 
   acc.coop5_to_fixed = maxAbs(runLocal(s, smoothParams(5.0), ws, st), q_star);
+  acc.fast_to_fixed = maxAbs(runLocal(s, fastParams(), ws, st), q_star);
+  ok = ok && st == Status::kOk && acc.fast_to_fixed < kOptimumTolerance;
   for (double horizon = 5.0; horizon <= kFixedPointHorizon; horizon += 1.0) {
     if (maxAbs(runLocal(s, smoothParams(horizon), ws, st), q_star) < kOptimumTolerance) {
       acc.coop_horizon_needed = horizon;
@@ -163,6 +184,8 @@ void printAccuracy(const Accuracy& a) {
   std::printf("scenario %s\n", a.scenario.c_str());
   std::printf("  KDL peer vs coop: local %.2e rad, group %.2e rad (limit %.0e)\n", a.kdl_local,
               a.kdl_group, kMatchTolerance);
+  std::printf("  KDL peer vs coop, smooth law: local %.2e rad, group %.2e rad\n",
+              a.kdl_smooth_local, a.kdl_smooth_group);
   std::printf("  coarse preset vs default: local %.2e rad, group %.2e rad\n", a.coarse_local,
               a.coarse_group);
   std::printf("  float vs double: local %.2e rad, group %.2e rad\n", a.float_local, a.float_group);
@@ -171,6 +194,7 @@ void printAccuracy(const Accuracy& a) {
   std::printf(
       "  coop 5 s (smooth law) to the 50 s fixed point: %.2e rad; within 1e-4 after %.0f s\n",
       a.coop5_to_fixed, a.coop_horizon_needed);
+  std::printf("  coop fast solver to the fixed point: %.2e rad\n", a.fast_to_fixed);
   for (const auto& n : a.nlopt) {
     std::printf("  NLopt %-9s xtol_abs %.0e: %.2e rad from the fixed point, %d evaluations%s\n",
                 n.name.c_str(), n.xtol, n.error, n.evaluations, n.reached ? "" : " (NOT reached)");
@@ -204,14 +228,28 @@ void registerAll(const std::vector<Scenario<double>>& scenarios,
     registerCoop<double, true>("coop_group/double" + tail, s, Params<double>());
     registerCoop<float, true>("coop_group/float" + tail, s, Params<float>());
     registerCoop<double, true>("coop_group/coarse" + tail, s, coarseStepParams<double>());
-    benchmark::RegisterBenchmark(("kdl_local/double" + tail).c_str(), [s](benchmark::State& st) {
-      KdlPlanner kdl(s.robot, Params<double>());
-      for (auto _ : st) benchmark::DoNotOptimize(kdl.localOptim(s.q_now, s.w_T_goal, s.obstacles));
-    });
-    benchmark::RegisterBenchmark(("kdl_group/double" + tail).c_str(), [s](benchmark::State& st) {
-      KdlPlanner kdl(s.robot, Params<double>());
-      for (auto _ : st) benchmark::DoNotOptimize(kdl.groupOptim(s.q_now, s.w_T_goal, s.obstacles));
-    });
+    registerCoop<double, false>("coop_local/smooth" + tail, s, smoothParams(5.0));
+    registerCoop<double, true>("coop_group/smooth" + tail, s, smoothParams(5.0));
+    registerCoop<double, false>("coop_local/fast" + tail, s, fastParams());
+    registerCoop<double, true>("coop_group/fast" + tail, s, fastParams());
+    for (const bool smooth : {false, true}) {
+      const Params<double> p = smooth ? smoothParams(5.0) : Params<double>();
+      const std::string law = smooth ? "/smooth" : "/double";
+      benchmark::RegisterBenchmark(
+          ("kdl_local" + law + tail).c_str(), [s, p](benchmark::State& st) {
+            KdlPlanner kdl(s.robot, p);
+            for (auto _ : st) {
+              benchmark::DoNotOptimize(kdl.localOptim(s.q_now, s.w_T_goal, s.obstacles));
+            }
+          });
+      benchmark::RegisterBenchmark(
+          ("kdl_group" + law + tail).c_str(), [s, p](benchmark::State& st) {
+            KdlPlanner kdl(s.robot, p);
+            for (auto _ : st) {
+              benchmark::DoNotOptimize(kdl.groupOptim(s.q_now, s.w_T_goal, s.obstacles));
+            }
+          });
+    }
     // The position-level comparison: coop (smooth law) with its 5 s horizon and
     // with the horizon that reaches the fixed point within 1e-4, against NLopt.
     const Accuracy& a = accuracy[k];
@@ -401,6 +439,9 @@ int main(int argc, char** argv) {
     for (const Accuracy& a : accuracy) {
       nlohmann::json s = {{"kdl_local", a.kdl_local},
                           {"kdl_group", a.kdl_group},
+                          {"kdl_smooth_local", a.kdl_smooth_local},
+                          {"kdl_smooth_group", a.kdl_smooth_group},
+                          {"fast_to_fixed", a.fast_to_fixed},
                           {"coarse_local", a.coarse_local},
                           {"coarse_group", a.coarse_group},
                           {"float_local", a.float_local},

@@ -58,18 +58,22 @@ L.append(f"Date: {datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC. Machine: {cpu}
 L.append("Command: `host_sim/bench/run_comparison.sh` (after `cmake --workflow --preset host`).\n")
 for s, acc in rep["accuracy"].items():
     L.append(f"\n## Scenario `{s}`\n")
-    L.append("| planner | median per call [us] | ratio to coop double | result vs coop double [rad] | instructions |")
+    L.append("| planner | median per call [us] | ratio to coop (same law) | result vs coop (same law) [rad] | instructions |")
     L.append("|---|---:|---:|---:|---:|")
     for kind in ("local", "group"):
         base = us(f"coop_{kind}/double/{s}")
         title = "LocalOptim" if kind == "local" else "GroupOptim"
-        rows = [(f"coop {title}, double, 500 steps", f"coop_{kind}/double/{s}", "0 (reference)",
+        smooth = us(f"coop_{kind}/smooth/{s}")
+        rows = [(f"coop {title}, double, 500 steps", f"coop_{kind}/double/{s}", base, "0 (reference)",
                  icount.get((s, kind))),
-                (f"coop {title}, float, 500 steps", f"coop_{kind}/float/{s}", f"{acc['float_' + kind]:.1e}", None),
-                (f"coop {title}, coarse preset (100 x 0.05 s)", f"coop_{kind}/coarse/{s}", f"{acc['coarse_' + kind]:.1e}", None),
-                (f"KDL + dynamic Eigen {title}", f"kdl_{kind}/double/{s}", f"{acc['kdl_' + kind]:.1e}", None)]
-        for label, name, err, ic in rows:
-            L.append(f"| {label} | {fmt(us(name))} | {ratio(us(name), base)} | {err} | "
+                (f"coop {title}, float, 500 steps", f"coop_{kind}/float/{s}", base, f"{acc['float_' + kind]:.1e}", None),
+                (f"coop {title}, coarse preset (100 x 0.05 s)", f"coop_{kind}/coarse/{s}", base, f"{acc['coarse_' + kind]:.1e}", None),
+                (f"KDL + dynamic Eigen {title}", f"kdl_{kind}/double/{s}", base, f"{acc['kdl_' + kind]:.1e}", None),
+                (f"coop {title}, smooth law, 500 steps", f"coop_{kind}/smooth/{s}", smooth, "(smooth reference)", None),
+                (f"KDL + dynamic Eigen {title}, smooth law", f"kdl_{kind}/smooth/{s}", smooth, f"{acc['kdl_smooth_' + kind]:.1e} (vs coop smooth)", None),
+                (f"coop {title}, fast solver (smooth law)", f"coop_{kind}/fast/{s}", smooth, "its stationary point", None)]
+        for label, name, ref, err, ic in rows:
+            L.append(f"| {label} | {fmt(us(name))} | {ratio(us(name), ref)} | {err} | "
                      f"{'' if ic is None else f'{ic:,}'} |")
     L.append("")
     L.append("Position-level optimum (smooth obstacle law; the fixed point is coop's 50 s Euler run):\n")
@@ -80,6 +84,8 @@ for s, acc in rep["accuracy"].items():
     c4 = us(f"optimum_coop_1e-4/double/{s}")
     L.append(f"| coop LocalOptim, 5 s horizon (the default) | {fmt(c5)} | {ratio(c5, c4)} | {acc['coop5_to_fixed']:.1e} | 500 |")
     L.append(f"| coop LocalOptim, {h:.0f} s horizon (first to reach 1e-4) | {fmt(c4)} | 1.0x | < 1e-4 | {int(h * 100)} |")
+    cf = us(f"coop_local/fast/{s}")
+    L.append(f"| coop LocalOptim, fast solver | {fmt(cf)} | {ratio(cf, c4)} | {acc['fast_to_fixed']:.1e} | cap 20 iterations |")
     for name, n in acc["nlopt"].items():
         t = us(f"optimum_nlopt_{name}/double/{s}")
         reached = "" if n["reached"] else " (not reached)"

@@ -7,10 +7,13 @@ coop_add_test(test_pose_mean test_pose_mean.cpp LIBS coop::kinematics)
 # No heap: always built without NDEBUG so that Eigen's runtime no-malloc guard
 # (an eigen_assert) is live, and with matrices initialised to NaN so that any
 # read of an unset coefficient shows up in the results.
-coop_add_test(test_kinematics_no_heap test_no_heap.cpp LIBS coop::kinematics)
-target_compile_definitions(test_kinematics_no_heap PRIVATE EIGEN_RUNTIME_NO_MALLOC
-                                                           EIGEN_INITIALIZE_MATRICES_BY_NAN)
-target_compile_options(test_kinematics_no_heap PRIVATE -UNDEBUG)
+# Not in the sanitizer build: the proof is the same there.
+if(NOT COOP_SANITIZE)
+  coop_add_test(test_kinematics_no_heap test_no_heap.cpp LIBS coop::kinematics)
+  target_compile_definitions(test_kinematics_no_heap PRIVATE EIGEN_RUNTIME_NO_MALLOC
+                                                             EIGEN_INITIALIZE_MATRICES_BY_NAN)
+  target_compile_options(test_kinematics_no_heap PRIVATE -UNDEBUG)
+endif()
 
 # KDL is a host-only reference peer.
 if(NOT CMAKE_CROSSCOMPILING)

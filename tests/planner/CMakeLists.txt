@@ -4,13 +4,25 @@ coop_add_test(test_planner_inputs test_planner_inputs.cpp LIBS coop::planner)
 coop_add_test(test_reference_interpolator test_reference_interpolator.cpp LIBS coop::planner)
 coop_add_test(test_joint_pd test_joint_pd.cpp LIBS coop::planner)
 
-# No heap, with Eigen's runtime guard live (no NDEBUG) and NaN-initialised matrices.
-coop_add_test(test_planner_no_heap test_planner_no_heap.cpp LIBS coop::firmware)
-target_compile_definitions(test_planner_no_heap PRIVATE EIGEN_RUNTIME_NO_MALLOC
-                                                        EIGEN_INITIALIZE_MATRICES_BY_NAN)
-# -O0: the proof does not depend on optimisation, and optimising the guarded
-# planner (every Eigen assert live) takes many minutes.
-target_compile_options(test_planner_no_heap PRIVATE -UNDEBUG -O0)
+# No heap, with Eigen's runtime guard live (no NDEBUG) and NaN-initialised
+# matrices, one executable per scalar. -O0: the proof does not depend on
+# optimisation, and optimising the guarded planner (every Eigen assert live)
+# takes many minutes. Not in the sanitizer build: the proof is the same there
+# and its two slow builds would only be repeated.
+if(NOT COOP_SANITIZE)
+  foreach(scalar double float)
+    set(name test_planner_no_heap_${scalar})
+    coop_add_test(${name} test_planner_no_heap.cpp LIBS coop::firmware)
+    string(SUBSTRING ${scalar} 0 1 first)
+    string(TOUPPER ${first} first)
+    string(SUBSTRING ${scalar} 1 -1 rest)
+    target_compile_definitions(${name} PRIVATE EIGEN_RUNTIME_NO_MALLOC
+                                               EIGEN_INITIALIZE_MATRICES_BY_NAN
+                                               COOP_NO_HEAP_SCALAR=${scalar}
+                                               COOP_NO_HEAP_SUITE=PlannerNoHeap${first}${rest})
+    target_compile_options(${name} PRIVATE -UNDEBUG -O0)
+  endforeach()
+endif()
 
 # Convergence (issue 8): the smooth law's continuity and the fast solver.
 coop_add_test(test_smooth_law test_smooth_law.cpp LIBS coop::planner)
@@ -19,9 +31,9 @@ coop_add_test(test_fast_solver test_fast_solver.cpp LIBS coop::planner)
 # The fast solver's worst-case instruction count, printed by callgrind (Release only:
 # the count is meaningless in a sanitizer build).
 find_program(COOP_VALGRIND valgrind)
-add_executable(fast_solver_instructions fast_solver_instructions.cpp)
-target_link_libraries(fast_solver_instructions PRIVATE coop::planner coop::settings)
 if(COOP_VALGRIND AND NOT COOP_SANITIZE)
+  add_executable(fast_solver_instructions fast_solver_instructions.cpp)
+  target_link_libraries(fast_solver_instructions PRIVATE coop::planner coop::settings)
   add_test(NAME fast_solver_instructions
            COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:fast_solver_instructions>
                    -D VALGRIND=${COOP_VALGRIND} -D OUT=${CMAKE_CURRENT_BINARY_DIR}

@@ -1,7 +1,8 @@
 // LocalOptim, the agreement and GroupOptim never touch the heap, with the
 // Euler loop and with the fast solver: an allocation counter sees none and
 // Eigen's runtime no-malloc guard (live: built without NDEBUG) stays silent,
-// after one warm-up call. One file, so the guarded planner is compiled once.
+// after one warm-up call. Built once per scalar (COOP_NO_HEAP_SCALAR, suite
+// COOP_NO_HEAP_SUITE), so the two slow guarded builds run in parallel.
 #include <gtest/gtest.h>
 
 #include "coop/planner.hpp"
@@ -14,6 +15,10 @@ namespace {
 #ifdef NDEBUG
 #error "this test needs Eigen's asserts: build it without NDEBUG"
 #endif
+#if !defined(COOP_NO_HEAP_SCALAR) || !defined(COOP_NO_HEAP_SUITE)
+#error "define COOP_NO_HEAP_SCALAR (double or float) and COOP_NO_HEAP_SUITE"
+#endif
+using TestScalar = COOP_NO_HEAP_SCALAR;
 
 template <typename Scalar>
 void expectNoAllocations(Solver solver) {
@@ -54,10 +59,12 @@ void expectNoAllocations(Solver solver) {
   EXPECT_TRUE(l0.q_d0.allFinite());
 }
 
-TEST(PlannerNoHeap, DoubleCycleMakesNoAllocation) { expectNoAllocations<double>(Solver::kEuler); }
-TEST(PlannerNoHeap, FloatCycleMakesNoAllocation) { expectNoAllocations<float>(Solver::kEuler); }
-TEST(FastSolverNoHeap, DoubleCycleMakesNoAllocation) { expectNoAllocations<double>(Solver::kFast); }
-TEST(FastSolverNoHeap, FloatCycleMakesNoAllocation) { expectNoAllocations<float>(Solver::kFast); }
+TEST(COOP_NO_HEAP_SUITE, EulerCycleMakesNoAllocation) {
+  expectNoAllocations<TestScalar>(Solver::kEuler);
+}
+TEST(COOP_NO_HEAP_SUITE, FastSolverCycleMakesNoAllocation) {
+  expectNoAllocations<TestScalar>(Solver::kFast);
+}
 
 }  // namespace
 }  // namespace coop
