@@ -36,7 +36,7 @@ endforeach()
 set(file ${OUT}/callgrind.polish.out)
 execute_process(
   COMMAND ${VALGRIND} --tool=callgrind --callgrind-out-file=${file} --collect-atstart=no
-          "--toggle-collect=*polishFixedPoint*" ${EXE} p
+          "--toggle-collect=*countedPolish*" ${EXE} p
   RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "valgrind failed (${rc}): ${err}")

@@ -10,6 +10,18 @@
 
 #include "coop/planner.hpp"
 
+namespace {
+// Out of line, so that callgrind can toggle on it (fast_solver_instructions.cmake).
+__attribute__((noinline)) bool countedPolish(const coop::RobotSetup<double>& robot,
+                                             const coop::Params<double>& p,
+                                             coop::PlannerWorkspace<double>& ws,
+                                             const coop::Transform<double>& b_T_obj_d,
+                                             coop::JointVector<double>& q) {
+  return coop::detail::polishFixedPoint(robot, p, ws, b_T_obj_d,
+                                        coop::detail::kFastGroupPolishIterations, q);
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace coop;
   std::array<RobotSetup<double>, kMaxRobots> robots{};
@@ -47,8 +59,7 @@ int main(int argc, char** argv) {
   if (argc > 1 && argv[1][0] == 'p') {
     detail::prepare(p, robots[0], obstacles, ws);
     JointVector<double> q_polished = group.q_d;
-    (void)detail::polishFixedPoint(robots[0], p, ws, robots[0].w_T_b.inverse() * local.w_T_obj_d0,
-                                   detail::kFastGroupPolishIterations, q_polished);
+    (void)countedPolish(robots[0], p, ws, robots[0].w_T_b.inverse() * local.w_T_obj_d0, q_polished);
     std::printf("polish moved the result by %.3g rad\n", (q_polished - group.q_d).norm());
   }
   std::printf("local %s (%d iterations), group %s (%d iterations)\n", toString(a),
