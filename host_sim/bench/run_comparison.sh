@@ -52,9 +52,10 @@ for line in open("/proc/cpuinfo"):
 L = []
 L.append("# coop-bench results\n")
 L.append(f"Date: {datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC. Machine: {cpu}, "
-         f"{os.cpu_count()} cores (shared with other jobs: timings are medians of 5 "
-         f"repetitions, measured side by side in one run), {platform.platform()}, "
-         f"{bench['context'].get('library_build_type', '')} Google Benchmark.\n")
+         f"{os.cpu_count()} cores, {platform.platform()}. Timings are medians of 5 "
+         f"repetitions, measured side by side in one run (coop and its peers built "
+         f"Release; Google Benchmark itself is Debian's "
+         f"{bench['context'].get('library_build_type', '')} build).\n")
 L.append("Command: `host_sim/bench/run_comparison.sh` (after `cmake --workflow --preset host`).\n")
 for s, acc in rep["accuracy"].items():
     L.append(f"\n## Scenario `{s}`\n")
