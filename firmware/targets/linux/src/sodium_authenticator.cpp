@@ -9,23 +9,40 @@ namespace coop::linux_target {
 static_assert(crypto_auth_KEYBYTES == kKeyBytes, "crypto_auth key size");
 static_assert(crypto_auth_BYTES >= wire::kTagBytes, "tag truncation");
 
-SodiumAuthenticator::SodiumAuthenticator(const Key& key) : key_(key) {
-  // sodium_init is idempotent and thread-safe; it fails only without an entropy source.
-  if (sodium_init() < 0) std::abort();
+static_assert(crypto_auth_BYTES == crypto_auth_hmacsha512256_BYTES,
+              "crypto_auth is HMAC-SHA-512-256");
+
+namespace {
+
+/// The full HMAC of msg from the keyed state (copied: the state is plain data).
+void fullTag(const crypto_auth_hmacsha512256_state& keyed, const std::uint8_t* msg, std::size_t len,
+             unsigned char* full) {
+  crypto_auth_hmacsha512256_state st = keyed;
+  crypto_auth_hmacsha512256_update(&st, msg, len);
+  crypto_auth_hmacsha512256_final(&st, full);
+  sodium_memzero(&st, sizeof st);
 }
 
-SodiumAuthenticator::~SodiumAuthenticator() { sodium_memzero(key_.data(), key_.size()); }
+}  // namespace
+
+SodiumAuthenticator::SodiumAuthenticator(const Key& key) {
+  // sodium_init is idempotent and thread-safe; it fails only without an entropy source.
+  if (sodium_init() < 0) std::abort();
+  crypto_auth_hmacsha512256_init(&keyed_, key.data(), key.size());
+}
+
+SodiumAuthenticator::~SodiumAuthenticator() { sodium_memzero(&keyed_, sizeof keyed_); }
 
 void SodiumAuthenticator::tag(const std::uint8_t* msg, std::size_t len, std::uint8_t* tag) const {
   unsigned char full[crypto_auth_BYTES];
-  crypto_auth(full, msg, len, key_.data());
+  fullTag(keyed_, msg, len, full);
   for (std::size_t i = 0; i < wire::kTagBytes; ++i) tag[i] = full[i];
 }
 
 bool SodiumAuthenticator::verify(const std::uint8_t* msg, std::size_t len,
                                  const std::uint8_t* tag) const {
   unsigned char full[crypto_auth_BYTES];
-  crypto_auth(full, msg, len, key_.data());
+  fullTag(keyed_, msg, len, full);
   return sodium_memcmp(full, tag, wire::kTagBytes) == 0;
 }
 

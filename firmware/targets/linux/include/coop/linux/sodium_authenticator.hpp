@@ -1,7 +1,12 @@
 #pragma once
 // The libsodium authenticator of the Linux hub and node: crypto_auth
 // (HMAC-SHA-512-256) with a 32-byte pre-shared key, tag truncated to
-// wire::kTagBytes, compared in constant time (sodium_memcmp).
+// wire::kTagBytes, compared in constant time (sodium_memcmp). The keyed HMAC
+// state (the hashes of the padded key blocks) is computed once and copied per
+// message, which halves the SHA-512 compressions of a short datagram's tag;
+// the tag is crypto_auth's, byte for byte.
+
+#include <sodium.h>
 
 #include <array>
 #include <cstddef>
@@ -16,7 +21,7 @@ using Key = std::array<std::uint8_t, kKeyBytes>;
 
 class SodiumAuthenticator final : public wire::Authenticator {
  public:
-  /// Initialises libsodium (sodium_init) and keeps a copy of the key.
+  /// Initialises libsodium (sodium_init) and keys the HMAC state.
   explicit SodiumAuthenticator(const Key& key);
   ~SodiumAuthenticator();
   SodiumAuthenticator(const SodiumAuthenticator&) = delete;
@@ -26,7 +31,7 @@ class SodiumAuthenticator final : public wire::Authenticator {
   bool verify(const std::uint8_t* msg, std::size_t len, const std::uint8_t* tag) const override;
 
  private:
-  Key key_;
+  crypto_auth_hmacsha512256_state keyed_{};  // after init with the key, before any message
 };
 
 /// 64 random bits from the operating system (randombytes_buf); never 0.
