@@ -2,23 +2,31 @@
 # with callgrind for two obstacle positions and prints them; fails when the
 # count depends on the input by more than 1 % (it should not at all: fixed
 # iterations, every trial evaluated). Variant d: GroupOptim on its damped path,
-# which must not cost more than the undamped one (the stated worst case).
+# which must not cost more than the stated worst case (the undamped path plus
+# the polish of a damped result, variant p).
 # -D EXE=... -D VALGRIND=... -D OUT=dir
+
+# Sets `var` to callgrind's count of the functions matching `fn` in `EXE variant`.
+function(count_instructions fn variant var)
+  set(file ${OUT}/callgrind.${fn}.${variant}.out)
+  execute_process(
+    COMMAND ${VALGRIND} --tool=callgrind --callgrind-out-file=${file} --collect-atstart=no
+            "--toggle-collect=*${fn}*" ${EXE} ${variant}
+    RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "valgrind failed (${rc}): ${err}")
+  endif()
+  file(STRINGS ${file} summary REGEX "^(summary|totals):")
+  list(GET summary 0 line)
+  string(REGEX MATCH "[0-9]+" count "${line}")
+  set(${var} ${count} PARENT_SCOPE)
+endfunction()
+
 foreach(variant 0 5 d)
   foreach(fn fastLocalOptim fastGroupOptim)
-    set(file ${OUT}/callgrind.${fn}.${variant}.out)
-    execute_process(
-      COMMAND ${VALGRIND} --tool=callgrind --callgrind-out-file=${file} --collect-atstart=no
-              "--toggle-collect=*${fn}*" ${EXE} ${variant}
-      RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
-    if(NOT rc EQUAL 0)
-      message(FATAL_ERROR "valgrind failed (${rc}): ${err}")
-    endif()
-    file(STRINGS ${file} summary REGEX "^(summary|totals):")
-    list(GET summary 0 line)
-    string(REGEX MATCH "[0-9]+" count "${line}")
-    set(count_${fn}_${variant} ${count})
-    message(STATUS "fast solver ${fn}, obstacle variant ${variant}: ${count} instructions")
+    count_instructions(${fn} ${variant} count_${fn}_${variant})
+    message(STATUS "fast solver ${fn}, obstacle variant ${variant}: ${count_${fn}_${variant}} "
+                   "instructions")
   endforeach()
 endforeach()
 foreach(fn fastLocalOptim fastGroupOptim)
@@ -33,17 +41,7 @@ foreach(fn fastLocalOptim fastGroupOptim)
   message(STATUS "worst case of ${fn}: ${count_${fn}_0} instructions (variation ${diff})")
 endforeach()
 # The undamped path's worst case adds the polish of a result that came out damped.
-set(file ${OUT}/callgrind.polish.out)
-execute_process(
-  COMMAND ${VALGRIND} --tool=callgrind --callgrind-out-file=${file} --collect-atstart=no
-          "--toggle-collect=*countedPolish*" ${EXE} p
-  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "valgrind failed (${rc}): ${err}")
-endif()
-file(STRINGS ${file} summary REGEX "^(summary|totals):")
-list(GET summary 0 line)
-string(REGEX MATCH "[0-9]+" polish "${line}")
+count_instructions(countedPolish p polish)
 math(EXPR worst "${count_fastGroupOptim_0} + ${polish}")
 message(STATUS "fastGroupOptim: undamped path ${count_fastGroupOptim_0}, + polish ${polish} "
                "= ${worst}; damped path ${count_fastGroupOptim_d} instructions")
