@@ -41,8 +41,8 @@ add_custom_target(wire_decoder_fuzzer ALL DEPENDS ${fuzzer})
 add_test(NAME wire_decoder_fuzz_corpus
          COMMAND ${fuzzer} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 # New inputs go to a scratch folder in the build tree, never into the committed corpus.
-add_test(NAME wire_decoder_fuzz_20s
-         COMMAND sh -c "rm -rf fuzz_scratch && mkdir -p fuzz_scratch fuzz_artifacts && exec \"$0\" -max_total_time=20 -max_len=400 -rss_limit_mb=1024 -print_final_stats=1 -seed=1 -artifact_prefix=fuzz_artifacts/ fuzz_scratch \"$1\""
+add_test(NAME wire_decoder_fuzz_30s
+         COMMAND sh -c "rm -rf fuzz_scratch && mkdir -p fuzz_scratch fuzz_artifacts && exec \"$0\" -max_total_time=30 -max_len=400 -rss_limit_mb=1024 -print_final_stats=1 -seed=1 -artifact_prefix=fuzz_artifacts/ fuzz_scratch \"$1\""
                  ${fuzzer} ${CMAKE_CURRENT_SOURCE_DIR}/corpus
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(wire_decoder_fuzz_20s PROPERTIES TIMEOUT 120)
+set_tests_properties(wire_decoder_fuzz_30s PROPERTIES TIMEOUT 120)
