@@ -13,6 +13,11 @@ if(NOT COOP_SANITIZE)
   target_compile_definitions(test_kinematics_no_heap PRIVATE EIGEN_RUNTIME_NO_MALLOC
                                                              EIGEN_INITIALIZE_MATRICES_BY_NAN)
   target_compile_options(test_kinematics_no_heap PRIVATE -UNDEBUG)
+  if(CMAKE_CROSSCOMPILING)
+    # A death test's child never ends under qemu-user: the guard's death is
+    # checked natively, the counter's control still runs on the target.
+    target_compile_definitions(test_kinematics_no_heap PRIVATE COOP_NO_DEATH_TESTS)
+  endif()
 endif()
 
 # KDL is a host-only reference peer.

@@ -31,7 +31,7 @@ coop_add_test(test_fast_solver test_fast_solver.cpp LIBS coop::planner)
 # The fast solver's worst-case instruction count, printed by callgrind (Release only:
 # the count is meaningless in a sanitizer build).
 find_program(COOP_VALGRIND valgrind)
-if(COOP_VALGRIND AND NOT COOP_SANITIZE)
+if(COOP_VALGRIND AND NOT COOP_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
   add_executable(fast_solver_instructions fast_solver_instructions.cpp)
   target_link_libraries(fast_solver_instructions PRIVATE coop::planner coop::settings)
   add_test(NAME fast_solver_instructions
