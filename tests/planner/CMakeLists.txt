@@ -10,16 +10,15 @@ coop_add_test(test_joint_pd test_joint_pd.cpp LIBS coop::planner)
 # takes many minutes. Not in the sanitizer build: the proof is the same there
 # and its two slow builds would only be repeated.
 if(NOT COOP_SANITIZE)
-  foreach(scalar double float)
+  set(scalars double float)
+  set(suites PlannerNoHeapDouble PlannerNoHeapFloat)
+  foreach(scalar suite IN ZIP_LISTS scalars suites)
     set(name test_planner_no_heap_${scalar})
     coop_add_test(${name} test_planner_no_heap.cpp LIBS coop::firmware)
-    string(SUBSTRING ${scalar} 0 1 first)
-    string(TOUPPER ${first} first)
-    string(SUBSTRING ${scalar} 1 -1 rest)
     target_compile_definitions(${name} PRIVATE EIGEN_RUNTIME_NO_MALLOC
                                                EIGEN_INITIALIZE_MATRICES_BY_NAN
                                                COOP_NO_HEAP_SCALAR=${scalar}
-                                               COOP_NO_HEAP_SUITE=PlannerNoHeap${first}${rest})
+                                               COOP_NO_HEAP_SUITE=${suite})
     target_compile_options(${name} PRIVATE -UNDEBUG -O0)
   endforeach()
 endif()

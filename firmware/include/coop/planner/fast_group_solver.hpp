@@ -256,19 +256,20 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   // The approach: Alg. 2's own flow, in coarse steps, until it is close to the
   // constraint (x~ shrinks by (1 - K_trp dt)^n: to 4 % for the paper's gains).
   prepare(params, robot, w_obstacles, ws);
-  Scalar approach_mu2 = Scalar(0);
-  for (int k = 0; k < kFastGroupApproachSteps; ++k) {
-    approach_mu2 =
-        coordinatedStep(robot, params, ws, q, b_T_obj_d, k == 0, result.convergence.switches);
-    result.clamped = integrateClamped(ws, kFastGroupApproachDt<Scalar>, q) || result.clamped;
-  }
+  // kFastGroupApproachSteps coarse steps of the loop; returns the last step's mu^2.
+  auto approach = [&](bool cold_start) {
+    Scalar mu2 = Scalar(0);
+    for (int k = 0; k < kFastGroupApproachSteps; ++k) {
+      mu2 = coordinatedStep(robot, params, ws, q, b_T_obj_d, cold_start && k == 0,
+                            result.convergence.switches);
+      result.clamped = integrateClamped(ws, kFastGroupApproachDt<Scalar>, q) || result.clamped;
+    }
+    return mu2;
+  };
   // Damped where the approach ends: the fixed point is off the curve, so the
   // damped path (step 4 of the header comment) replaces steps 1-3.
-  const bool damped_path = approach_mu2 > Scalar(0);
-  for (int k = 0; damped_path && k < kFastGroupApproachSteps; ++k) {
-    (void)coordinatedStep(robot, params, ws, q, b_T_obj_d, false, result.convergence.switches);
-    result.clamped = integrateClamped(ws, kFastGroupApproachDt<Scalar>, q) || result.clamped;
-  }
+  const bool damped_path = approach(true) > Scalar(0);
+  if (damped_path) (void)approach(false);
   prepare(pe, robot, w_obstacles, ws);
   const int newton_iterations = damped_path ? 0 : params.fast_iterations;
   if (!damped_path) {
