@@ -14,9 +14,20 @@ else()
 endif()
 include(GoogleTest)
 
-add_library(coop_test_support STATIC support/allocation_counter.cpp)
+add_library(coop_test_support STATIC support/allocation_counter.cpp support/reference_linalg.cpp)
 target_include_directories(coop_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(coop_test_support PUBLIC coop::settings)
+target_link_libraries(coop_test_support PUBLIC coop::kinematics coop::settings)
+
+# The no-heap proofs with Eigen's runtime guard (kinematics, planner) build
+# the guarded code at -O0 with every Eigen assert live: the slowest files of
+# a build. They run in the host Release build only: the code and the proof do
+# not depend on the target or on the sanitizers, and the bare-metal images
+# prove the same at link time (firmware/targets/cortex-m).
+if(NOT COOP_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
+  set(COOP_NO_HEAP_PROOFS ON)
+else()
+  set(COOP_NO_HEAP_PROOFS OFF)
+endif()
 
 # coop_add_test(NAME SOURCES... [LIBS ...]): a GoogleTest executable registered with ctest.
 function(coop_add_test name)

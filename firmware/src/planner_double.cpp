@@ -3,4 +3,7 @@
 
 namespace coop {
 COOP_PLANNER_INSTANCES(, double, PandaModel)
+namespace detail {
+COOP_PLANNER_DETAIL_INSTANCES(, double, PandaModel)
+}  // namespace detail
 }  // namespace coop

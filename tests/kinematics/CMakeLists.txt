@@ -7,17 +7,12 @@ coop_add_test(test_pose_mean test_pose_mean.cpp LIBS coop::kinematics)
 # No heap: always built without NDEBUG so that Eigen's runtime no-malloc guard
 # (an eigen_assert) is live, and with matrices initialised to NaN so that any
 # read of an unset coefficient shows up in the results.
-# Not in the sanitizer build: the proof is the same there.
-if(NOT COOP_SANITIZE)
+# Host Release build only (COOP_NO_HEAP_PROOFS, tests/CMakeLists.txt).
+if(COOP_NO_HEAP_PROOFS)
   coop_add_test(test_kinematics_no_heap test_no_heap.cpp LIBS coop::kinematics)
   target_compile_definitions(test_kinematics_no_heap PRIVATE EIGEN_RUNTIME_NO_MALLOC
                                                              EIGEN_INITIALIZE_MATRICES_BY_NAN)
   target_compile_options(test_kinematics_no_heap PRIVATE -UNDEBUG)
-  if(CMAKE_CROSSCOMPILING)
-    # A death test's child never ends under qemu-user: the guard's death is
-    # checked natively, the counter's control still runs on the target.
-    target_compile_definitions(test_kinematics_no_heap PRIVATE COOP_NO_DEATH_TESTS)
-  endif()
 endif()
 
 # KDL is a host-only reference peer.

@@ -69,7 +69,6 @@ TEST(KinematicsNoHeap, TheGuardsAreLive) {
   if (test::countsMalloc()) {
     EXPECT_GE(scope.count(), 1u);
   }
-#ifndef COOP_NO_DEATH_TESTS
   EXPECT_DEATH(
       {
         Eigen::internal::set_is_malloc_allowed(false);
@@ -77,7 +76,6 @@ TEST(KinematicsNoHeap, TheGuardsAreLive) {
         big.setOnes();
       },
       "");
-#endif
 }
 
 }  // namespace

@@ -7,9 +7,8 @@ coop_add_test(test_joint_pd test_joint_pd.cpp LIBS coop::planner)
 # No heap, with Eigen's runtime guard live (no NDEBUG) and NaN-initialised
 # matrices, one executable per scalar. -O0: the proof does not depend on
 # optimisation, and optimising the guarded planner (every Eigen assert live)
-# takes many minutes. Not in the sanitizer build: the proof is the same there
-# and its two slow builds would only be repeated.
-if(NOT COOP_SANITIZE)
+# takes many minutes. Host Release build only (COOP_NO_HEAP_PROOFS, tests/CMakeLists.txt).
+if(COOP_NO_HEAP_PROOFS)
   set(scalars double float)
   set(suites PlannerNoHeapDouble PlannerNoHeapFloat)
   foreach(scalar suite IN ZIP_LISTS scalars suites)

@@ -5,6 +5,7 @@
 #include "coop/planner.hpp"
 #include "support/paper_scenario.hpp"
 #include "support/random_joints.hpp"
+#include "support/reference_linalg.hpp"
 
 namespace coop {
 namespace {
@@ -113,7 +114,7 @@ TEST(GroupOptim, TheVelocityStepSatisfiesTheConstraintAndKkt) {
     forwardKinematics(kin, q);
     Jacobian<double> J;
     objectJacobian(kin, robot.ee_T_obj, J);
-    if (Eigen::JacobiSVD<Jacobian<double>>(J).singularValues()(5) < 0.1) continue;
+    if (test::smallestSingularValue(J) < 0.1) continue;
     ObstacleSet<double> obstacles;
     ASSERT_EQ(obstacles.push(Obstacle<double>::point(s.poiWorld(0, q, Poi::kElbow) +
                                                      Vec3<double>(0.05, 0.1, 0.0))),
@@ -143,7 +144,7 @@ TEST(GroupOptim, TheVelocityStepSatisfiesTheConstraintAndKkt) {
     }
     // lambda from the least-squares fit of J^T lambda = Gamma qdot - Theta.
     const JointVector<double> residual_force = Gamma * qdot - Theta;
-    const Vec6<double> lambda = J.transpose().colPivHouseholderQr().solve(residual_force);
+    const Vec6<double> lambda = test::leastSquaresMultiplier(J, residual_force);
     EXPECT_LT((J.transpose() * lambda - residual_force).norm(), 1e-8);
     ++checked;
   }
@@ -162,7 +163,7 @@ TEST(GroupOptim, NearASingularityTheStepIsDampedAndFinite) {
   forwardKinematics(kin, q);
   Jacobian<double> J;
   objectJacobian(kin, s.robots[0].ee_T_obj, J);
-  const double sigma = Eigen::JacobiSVD<Jacobian<double>>(J).singularValues()(5);
+  const double sigma = test::smallestSingularValue(J);
   ASSERT_LT(sigma, 0.05);
   Transform<double> agreed = s.robots[0].w_T_b * objectPose(kin, s.robots[0].ee_T_obj);
   agreed.p.z() += 0.3;  // asks for a motion the arm can hardly make
@@ -187,7 +188,7 @@ TEST(GroupOptim, SigmaMinEstimateMatchesTheSvd) {
     forwardKinematics(kin, q);
     Jacobian<double> J;
     objectJacobian(kin, grasp, J);
-    const double sigma = Eigen::JacobiSVD<Jacobian<double>>(J).singularValues()(5);
+    const double sigma = test::smallestSingularValue(J);
     Vec6<double> v;
     const Mat6<double> G = J * J.transpose();
     const double estimate = std::sqrt(detail::smallestEigenvalue(G, v, true));

@@ -70,9 +70,8 @@
 // residual above fastTolerance (1 + |Theta|)), last_qdot = |qdot| of Alg. 2's
 // step at the result with the original parameters.
 
-#include "coop/planner/damping.hpp"
 #include "coop/planner/fast_solver.hpp"
-#include "coop/planner/planner_terms.hpp"
+#include "coop/planner/planner_step.hpp"
 
 namespace coop::detail {
 
@@ -136,39 +135,6 @@ bool restoreConstraint(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar,
     clamped = clamped || (q - free).cwiseAbs().maxCoeff() > Scalar(0);
   }
   return clamped;
-}
-
-/// One step of Alg. 2's loop at q with the parameters `params`: qdot into
-/// ws.qdot (the same arithmetic as groupOptim's Euler loop, without costs).
-/// Returns the damping mu^2.
-template <typename Scalar, typename Model>
-Scalar coordinatedStep(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
-                       PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q,
-                       const Transform<Scalar>& b_T_obj_d, bool cold, int& switches) {
-  constexpr int kDof = Model::kDof;
-  evaluateKinematics(robot, ws, q);
-  for (int j = kGroupFirstPoi; j < kPoiCount; ++j) evaluatePoi(params, ws, j, switches);
-  (void)evaluateLimits(params, ws, q);
-  assembleSystem<Scalar, Model, kTransportRows + 3 * kGroupFirstPoi>(params, ws, q);
-  ws.xdot.noalias() = params.K_trp * poseError(b_T_obj_d, ws.b_T_obj);
-  ws.chol.compute(ws.A);
-  ws.Y = ws.J_obj.transpose();
-  ws.chol.forwardSubstitute(ws.Y);
-  JointVector<Scalar, Model> z = ws.b;
-  ws.chol.forwardSubstitute(z);
-  Mat6<Scalar> M = Mat6<Scalar>::Zero();
-  addGramLower<Scalar, kDof, 6>(ws.Y, M);
-  const Vec6<Scalar> r = ws.xdot - ws.Y.transpose() * z;
-  Mat6<Scalar> G = Mat6<Scalar>::Zero();
-  addGramLower<Scalar, kDof, 6>(ws.J_obj.transpose(), G);
-  G.template triangularView<Eigen::StrictlyUpper>() = G.transpose();
-  const Scalar mu2 =
-      dampingMuSquared(smallestEigenvalue(G, ws.sigma_vector, cold), params.damping_sigma);
-  M.diagonal().array() += mu2;
-  ws.chol6.compute(M);
-  ws.qdot = z + ws.Y * ws.chol6.solve(r);
-  ws.chol.backSubstitute(ws.qdot);
-  return mu2;
 }
 
 /// Step 4 of the header comment: Newton steps on qdot(q) = 0, qdot the
@@ -261,7 +227,8 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     Scalar mu2 = Scalar(0);
     for (int k = 0; k < kFastGroupApproachSteps; ++k) {
       mu2 = coordinatedStep(robot, params, ws, q, b_T_obj_d, cold_start && k == 0,
-                            result.convergence.switches);
+                            result.convergence.switches)
+                .mu2;
       result.clamped = integrateClamped(ws, kFastGroupApproachDt<Scalar>, q) || result.clamped;
     }
     return mu2;
@@ -365,11 +332,11 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   // parameters: how far the paper's loop would still move from here. Where
   // the result is damped, the polish moves it to the loop's damped fixed point.
   prepare(params, robot, w_obstacles, ws);
-  Scalar mu2 = coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch_switches);
+  Scalar mu2 = coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch_switches).mu2;
   if (damped_path || mu2 > Scalar(0)) {
     const int polish = damped_path ? kFastGroupDampedIterations : kFastGroupPolishIterations;
     result.clamped = polishFixedPoint(robot, params, ws, b_T_obj_d, polish, q) || result.clamped;
-    mu2 = coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch_switches);
+    mu2 = coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch_switches).mu2;
   }
   if (!q.allFinite() || !ws.qdot.allFinite()) return Status::kNonFinite;
   result.damped = mu2 > Scalar(0);

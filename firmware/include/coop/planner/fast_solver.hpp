@@ -28,8 +28,7 @@
 
 #include <Eigen/LU>
 
-#include "coop/planner/damping.hpp"
-#include "coop/planner/planner_terms.hpp"
+#include "coop/planner/planner_step.hpp"
 
 namespace coop::detail {
 
@@ -135,19 +134,6 @@ Scalar potential(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p
   return P;
 }
 
-/// A and b of Eq. (10) at q (LocalOptim: all rows) with the parameters `p`.
-template <typename Scalar, typename Model>
-void localSystem(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p,
-                 PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q,
-                 const Transform<Scalar>& b_T_goal, int& switches) {
-  evaluateKinematics(robot, ws, q);
-  ws.xdot.noalias() = p.K_trp * poseError(b_T_goal, ws.b_T_obj);
-  writeTransportRows(ws);
-  for (int j = 0; j < kPoiCount; ++j) evaluatePoi(p, ws, j, switches);
-  (void)evaluateLimits(p, ws, q);
-  assembleSystem<Scalar, Model, 0>(p, ws, q);
-}
-
 /// The fast LocalOptim (see the header comment). Inputs validated by the caller.
 template <typename Scalar, typename Model>
 Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
@@ -168,7 +154,7 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   int scratch_switches = 0;
   int it = 0;
   for (; it < params.fast_iterations; ++it) {
-    localSystem(robot, pe, ws, q, b_T_goal, result.convergence.switches);
+    (void)localSystem(robot, pe, ws, q, b_T_goal, result.convergence.switches);
     const Joints b0 = ws.b;
     MatJ A_e = ws.A;
     A_e.template triangularView<Eigen::StrictlyUpper>() = A_e.transpose();
@@ -183,7 +169,7 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     for (int i = 0; i < kDof; ++i) {
       Joints qi = q;
       qi(i) += h;
-      localSystem(robot, pe, ws, qi, b_T_goal, scratch_switches);
+      (void)localSystem(robot, pe, ws, qi, b_T_goal, scratch_switches);
       H.col(i) = (b0 - ws.b) / h;
     }
     ws.was_active = active;
@@ -215,7 +201,7 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   // The Euler step at the result, with the original parameters: how far the
   // paper's loop would still move from here.
   prepare(params, robot, w_obstacles, ws);
-  localSystem(robot, params, ws, q, b_T_goal, scratch_switches);
+  (void)localSystem(robot, params, ws, q, b_T_goal, scratch_switches);
   ws.chol.compute(ws.A);
   ws.qdot = ws.chol.solve(ws.b);
   if (!q.allFinite() || !ws.qdot.allFinite()) return Status::kNonFinite;
@@ -240,16 +226,8 @@ Scalar groupResidual(const RobotSetup<Scalar>& robot, const Params<Scalar, Model
                      const Transform<Scalar>& b_T_obj_d, int& switches,
                      Eigen::Matrix<Scalar, Model::kDof + 6, 1>& F) {
   constexpr int kDof = Model::kDof;
-  evaluateKinematics(robot, ws, q);
-  for (int j = kGroupFirstPoi; j < kPoiCount; ++j) evaluatePoi(p, ws, j, switches);
-  (void)evaluateLimits(p, ws, q);
-  assembleSystem<Scalar, Model, kTransportRows + 3 * kGroupFirstPoi>(p, ws, q);
-  ws.xdot.noalias() = params.K_trp * poseError(b_T_obj_d, ws.b_T_obj);
-  Mat6<Scalar> G = Mat6<Scalar>::Zero();
-  addGramLower<Scalar, kDof, 6>(ws.J_obj.transpose(), G);
-  G.template triangularView<Eigen::StrictlyUpper>() = G.transpose();
-  const Scalar mu2 =
-      dampingMuSquared(smallestEigenvalue(G, ws.sigma_vector, true), params.damping_sigma);
+  (void)groupSystem(robot, p, params, ws, q, b_T_obj_d, switches);
+  const Scalar mu2 = objectDamping(params, ws, true);
   F.template head<kDof>() = ws.b;
   F.template head<kDof>().noalias() += ws.J_obj.transpose() * lambda;
   F.template tail<6>() = ws.xdot - mu2 * lambda;

@@ -7,9 +7,8 @@
 // xdot_d = K_trp x~(T_obj_d, T_obj(q)). POIs: gripper, wrist, elbow (the object
 // is left out: its motion is fixed by the agreement).
 
-#include "coop/planner/damping.hpp"
 #include "coop/planner/fast_group_solver.hpp"
-#include "coop/planner/planner_terms.hpp"
+#include "coop/planner/planner_step.hpp"
 #include "coop/planner/validation.hpp"
 
 namespace coop {
@@ -25,9 +24,7 @@ Status groupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& 
                   GroupResult<Scalar, Model>& out) {
   constexpr int kDof = Model::kDof;
   static_assert(kDof > 0, "a model has joints");
-  const Status input = firstError({validateParams(params), validateSetup(robot),
-                                   validateJoints<Scalar, Model>(q_now, params.q_tolerance),
-                                   validateTransform(w_T_obj_d), validateObstacles(w_obstacles)});
+  const Status input = validatePlannerCall(robot, params, q_now, w_T_obj_d, w_obstacles);
   if (input != Status::kOk) return input;
   if (params.solver == Solver::kFast) {
 #if defined(COOP_PLANNER_NO_FAST_SOLVER)
@@ -45,37 +42,10 @@ Status groupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& 
   JointVector<Scalar, Model> q = q_now.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
   int step = 0;
   for (; step < steps; ++step) {
-    detail::evaluateKinematics(robot, ws, q);
-    for (int j = kGroupFirstPoi; j < kPoiCount; ++j) {
-      detail::evaluatePoi(params, ws, j, result.convergence.switches);
-    }
-    result.limit_active = detail::evaluateLimits(params, ws, q) || result.limit_active;
-    // A = Gamma, b = Theta (Eq. 13): the POI rows only, no transport rows.
-    detail::assembleSystem<Scalar, Model, kTransportRows + 3 * kGroupFirstPoi>(params, ws, q);
-    ws.xdot.noalias() = params.K_trp * poseError(b_T_obj_d, ws.b_T_obj);
-
-    // Gamma = L L^T. With Y = L^-1 J^T and z = L^-1 Theta:
-    // M = J Gamma^-1 J^T = Y^T Y, J Gamma^-1 Theta = Y^T z, qdot = L^-T (z + Y lambda).
-    ws.chol.compute(ws.A);
-    ws.Y = ws.J_obj.transpose();
-    ws.chol.forwardSubstitute(ws.Y);
-    JointVector<Scalar, Model> z = ws.b;
-    ws.chol.forwardSubstitute(z);
-    Mat6<Scalar> M = Mat6<Scalar>::Zero();
-    addGramLower<Scalar, kDof, 6>(ws.Y, M);
-    const Vec6<Scalar> r = ws.xdot - ws.Y.transpose() * z;
-
-    Mat6<Scalar> G = Mat6<Scalar>::Zero();
-    addGramLower<Scalar, kDof, 6>(ws.J_obj.transpose(), G);
-    G.template triangularView<Eigen::StrictlyUpper>() = G.transpose();
-    const Scalar sigma2 = detail::smallestEigenvalue(G, ws.sigma_vector, step == 0);
-    const Scalar mu2 = detail::dampingMuSquared(sigma2, params.damping_sigma);
-    result.damped = result.damped || (mu2 > Scalar(0));
-    M.diagonal().array() += mu2;
-    ws.chol6.compute(M);
-    const Vec6<Scalar> lambda = ws.chol6.solve(r);
-    ws.qdot = z + ws.Y * lambda;
-    ws.chol.backSubstitute(ws.qdot);
+    const detail::CoordinatedStepInfo<Scalar> info = detail::coordinatedStep(
+        robot, params, ws, q, b_T_obj_d, step == 0, result.convergence.switches);
+    result.limit_active = result.limit_active || info.limit_active;
+    result.damped = result.damped || (info.mu2 > Scalar(0));
 
     detail::addJointCosts(params, ws, kGroupFirstPoi, dt, result.cost);
     result.clamped = detail::integrateClamped(ws, dt, q) || result.clamped;

@@ -26,9 +26,32 @@
       const JointVector<SCALAR, MODEL>&, const Transform<SCALAR>&,                               \
       const ObstacleSet<SCALAR, kMaxObstacles>&, GroupResult<SCALAR, MODEL>&);
 
+// The solver internals that the tests call directly, in double: compiled
+// once here too (each takes a test file tens of seconds to instantiate).
+#define COOP_PLANNER_DETAIL_INSTANCES(PREFIX, SCALAR, MODEL)                                      \
+  PREFIX template void prepare<SCALAR, MODEL>(                                                    \
+      const Params<SCALAR, MODEL>&, const RobotSetup<SCALAR>&,                                    \
+      const ObstacleSet<SCALAR, kMaxObstacles>&, PlannerWorkspace<SCALAR, MODEL>&);               \
+  PREFIX template bool localSystem<SCALAR, MODEL>(                                                \
+      const RobotSetup<SCALAR>&, const Params<SCALAR, MODEL>&, PlannerWorkspace<SCALAR, MODEL>&,  \
+      const JointVector<SCALAR, MODEL>&, const Transform<SCALAR>&, int&);                         \
+  PREFIX template SCALAR potential<SCALAR, MODEL>(                                                \
+      const RobotSetup<SCALAR>&, const Params<SCALAR, MODEL>&, PlannerWorkspace<SCALAR, MODEL>&,  \
+      const JointVector<SCALAR, MODEL>&, const Transform<SCALAR>&, int, bool);                    \
+  PREFIX template bool restoreConstraint<SCALAR, MODEL>(                                          \
+      const RobotSetup<SCALAR>&, PlannerWorkspace<SCALAR, MODEL>&, const Transform<SCALAR>&, int, \
+      JointVector<SCALAR, MODEL>&);                                                               \
+  PREFIX template SCALAR groupResidual<SCALAR, MODEL>(                                            \
+      const RobotSetup<SCALAR>&, const Params<SCALAR, MODEL>&, const Params<SCALAR, MODEL>&,      \
+      PlannerWorkspace<SCALAR, MODEL>&, const JointVector<SCALAR, MODEL>&, const Vec6<SCALAR>&,   \
+      const Transform<SCALAR>&, int&, Eigen::Matrix<SCALAR, MODEL::kDof + 6, 1>&);
+
 namespace coop {
 COOP_PLANNER_INSTANCES(extern, double, PandaModel)
 COOP_PLANNER_INSTANCES(extern, float, PandaModel)
+namespace detail {
+COOP_PLANNER_DETAIL_INSTANCES(extern, double, PandaModel)
+}  // namespace detail
 }  // namespace coop
 
 #endif

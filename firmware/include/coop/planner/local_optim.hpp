@@ -4,7 +4,7 @@
 // (Eq. 3), all four POIs (object, gripper, wrist, elbow), solved by Cholesky.
 
 #include "coop/planner/fast_solver.hpp"
-#include "coop/planner/planner_terms.hpp"
+#include "coop/planner/planner_step.hpp"
 #include "coop/planner/validation.hpp"
 
 namespace coop {
@@ -21,9 +21,7 @@ Status localOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& 
                   const Transform<Scalar>& w_T_goal,
                   const ObstacleSet<Scalar, kMaxObstacles>& w_obstacles,
                   LocalResult<Scalar, Model>& out) {
-  const Status input = firstError({validateParams(params), validateSetup(robot),
-                                   validateJoints<Scalar, Model>(q_now, params.q_tolerance),
-                                   validateTransform(w_T_goal), validateObstacles(w_obstacles)});
+  const Status input = validatePlannerCall(robot, params, q_now, w_T_goal, w_obstacles);
   if (input != Status::kOk) return input;
   if (params.solver == Solver::kFast) {
 #if defined(COOP_PLANNER_NO_FAST_SOLVER)
@@ -41,15 +39,9 @@ Status localOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& 
   JointVector<Scalar, Model> q = q_now.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
   int step = 0;
   for (; step < steps; ++step) {
-    detail::evaluateKinematics(robot, ws, q);
-    // Transport rows, whitened by W1 = L1 L1^T: L1^T J_obj and L1^T xdot_trp.
-    ws.xdot.noalias() = params.K_trp * poseError(b_T_goal, ws.b_T_obj);
-    detail::writeTransportRows(ws);
-    for (int j = 0; j < kPoiCount; ++j) {
-      detail::evaluatePoi(params, ws, j, result.convergence.switches);
-    }
-    result.limit_active = detail::evaluateLimits(params, ws, q) || result.limit_active;
-    detail::assembleSystem<Scalar, Model, 0>(params, ws, q);
+    result.limit_active =
+        detail::localSystem(robot, params, ws, q, b_T_goal, result.convergence.switches) ||
+        result.limit_active;
     ws.chol.compute(ws.A);
     ws.qdot = ws.chol.solve(ws.b);
 

@@ -6,25 +6,20 @@
 // depend on the input.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 #include <Eigen/Cholesky>
 
 #include "coop/kinematics/pose_error.hpp"
+#include "coop/planner/obstacle_moments.hpp"
 #include "coop/planner/params.hpp"
 #include "coop/planner/results.hpp"
 #include "coop/planner/robot_setup.hpp"
 #include "coop/planner/workspace.hpp"
 
 namespace coop::detail {
-
-/// Smoothstep h(x) = 3x^2 - 2x^3 on [0, 1], 0 below, 1 above (branch-free).
-template <typename Scalar>
-Scalar smoothstep(Scalar x) {
-  x = std::min(std::max(x, Scalar(0)), Scalar(1));
-  return x * x * (Scalar(3) - Scalar(2) * x);
-}
 
 template <typename Derived>
 auto smoothstepArray(const Eigen::ArrayBase<Derived>& x) {
@@ -111,45 +106,12 @@ void evaluateKinematics(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar
 template <typename Scalar, typename Model>
 void evaluatePoi(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar, Model>& ws, int j,
                  int& switches) {
-  using SlotArray = typename PlannerWorkspace<Scalar, Model>::SlotArray;
   const auto k = static_cast<std::size_t>(j);
   const Vec3<Scalar> x = poiAt(ws, j);
-  const SlotArray rx = x.x() - ws.ox;
-  const SlotArray ry = x.y() - ws.oy;
-  const SlotArray rz = x.z() - ws.oz;
-  // d = p_j - closest obstacle point (for a line: remove the along-line part).
-  const SlotArray along = rx * ws.ux + ry * ws.uy + rz * ws.uz;
-  const SlotArray dx = rx - along * ws.ux;
-  const SlotArray dy = ry - along * ws.uy;
-  const SlotArray dz = rz - along * ws.uz;
-  const SlotArray dist2 = dx * dx + dy * dy + dz * dz;
-  SlotArray s;
-  if (params.obstacle_law == ObstacleLaw::kSmooth) {
-    s = smoothstepArray((params.r_obs - dist2.sqrt()) / params.obstacle_band);
-  } else {
-    s = (dist2 < params.r_obs * params.r_obs).template cast<Scalar>();
-  }
-  s *= ws.in_use;
-  const SlotArray active = (s > Scalar(0)).template cast<Scalar>();
-  switches += static_cast<int>((active != ws.was_active[k]).count());
-  ws.was_active[k] = active;
-
-  const Scalar S = s.sum();
-  const Vec3<Scalar> D((s * dx).sum(), (s * dy).sum(), (s * dz).sum());
-  // E_j = sum s d^T Q_obs d: one sum when Q_obs = q I (the paper's scalar
-  // gains; a per-call property of the parameters, not of the input), else the
-  // second moment sum s d d^T.
-  Scalar E;
-  const Mat3<Scalar>& Q = ws.Q_obs;
-  if (ws.q_obs_isotropic) {
-    E = Q(0, 0) * (s * dist2).sum();
-  } else {
-    E = Q(0, 0) * (s * dx * dx).sum() + Q(1, 1) * (s * dy * dy).sum() +
-        Q(2, 2) * (s * dz * dz).sum() +
-        Scalar(2) * (Q(0, 1) * (s * dx * dy).sum() + Q(0, 2) * (s * dx * dz).sum() +
-                     Q(1, 2) * (s * dy * dz).sum());
-  }
-
+  const ObstacleMoments<Scalar> m = obstacleMoments(params, ws, x, ws.was_active[k], switches);
+  const Scalar S = m.S;
+  const Vec3<Scalar>& D = m.D;
+  const Scalar E = m.E;
   const Scalar root = std::sqrt(S);
   // 1 / sqrt(S) for S > 0 and 0 for S = 0, without a branch or an overflow.
   const Scalar inv_root = root / std::max(S, std::numeric_limits<Scalar>::min());
@@ -198,30 +160,11 @@ void assembleSystem(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar
   ws.qdot_mpb.noalias() = params.K_mpb * to_best;
   ws.A = params.W3;
   ws.A.diagonal() += ws.lim_w;
-  // R^T R block by block: a POI's rows are zero in the columns of the joints
-  // after its frame (and in the column of its own joint, whose axis passes
-  // through it), so those columns are left out.
-  if constexpr (kFirstRow == 0) {
-    addGramLower<Scalar, kTransportRows, Model::kDof>(ws.R.template topRows<kTransportRows>(),
-                                                      ws.A);
-  }
-  for (int j = (kFirstRow - kTransportRows) / 3 > 0 ? (kFirstRow - kTransportRows) / 3 : 0;
-       j < kPoiCount; ++j) {
-    const int row = kTransportRows + 3 * j;
-    switch (kAllPois[static_cast<std::size_t>(j)]) {
-      case Poi::kElbow:
-        addGramLower<Scalar, 3, Model::kElbowFrame - 1>(
-            ws.R.template block<3, Model::kElbowFrame - 1>(row, 0), ws.A);
-        break;
-      case Poi::kWrist:
-        addGramLower<Scalar, 3, Model::kWristFrame - 1>(
-            ws.R.template block<3, Model::kWristFrame - 1>(row, 0), ws.A);
-        break;
-      default:
-        addGramLower<Scalar, 3, Model::kDof>(ws.R.template middleRows<3>(row), ws.A);
-        break;
-    }
-  }
+  // R^T R over whole columns of R (contiguous in memory: the dot products
+  // vectorise). The zero entries of the elbow's and wrist's rows, in the
+  // columns of the joints after their frames, cost less this way than the
+  // short per-block products that would skip them.
+  addGramLower<Scalar, kRows, Model::kDof>(ws.R.template bottomRows<kRows>(), ws.A);
   ws.b.noalias() = ws.W3_K_mpb * to_best;
   ws.b += ws.lim_w.cwiseProduct(ws.lim_v);
   ws.b.noalias() +=

@@ -149,4 +149,16 @@ inline Status firstError(std::initializer_list<Status> statuses) {
   return Status::kOk;
 }
 
+/// The input checks of a planner call (localOptim, groupOptim): the
+/// parameters, the robot's set-up, q_now within the limits (to the
+/// tolerance), the target pose and the obstacles.
+template <typename Scalar, typename Model, std::size_t kCapacity>
+Status validatePlannerCall(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
+                           const JointVector<Scalar, Model>& q_now, const Transform<Scalar>& target,
+                           const ObstacleSet<Scalar, kCapacity>& obstacles) {
+  return firstError({validateParams(params), validateSetup(robot),
+                     validateJoints<Scalar, Model>(q_now, params.q_tolerance),
+                     validateTransform(target), validateObstacles(obstacles)});
+}
+
 }  // namespace coop
