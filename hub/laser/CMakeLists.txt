@@ -38,7 +38,8 @@ endif()
 # (whatever the main compiler is), when clang++ is available.
 find_program(COOP_CLANGXX NAMES clang++ clang++-14)
 set(_fuzz_default OFF)
-if(COOP_CLANGXX)
+# The fuzz target is a host program (host clang++): not part of a cross build.
+if(COOP_CLANGXX AND NOT CMAKE_CROSSCOMPILING)
   # clang++ without its sanitizer runtimes (libclang-rt-*-dev) cannot link a fuzzer.
   set(_probe ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cpp)
   file(WRITE ${_probe}

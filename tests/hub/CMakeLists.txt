@@ -1,6 +1,15 @@
 coop_add_test(hub_core_test hub_core_test.cpp LIBS coop::hub)
 coop_add_test(hub_config_test config_test.cpp LIBS coop::hub)
 
+# What follows runs real processes (coop-hub, coop-robot, coop-scip-sim) at
+# real-time rates, or the laser pipeline end to end: native only. Under
+# qemu-user a spawned target executable does not start without binfmt_misc,
+# the emulated planner misses the 100 Hz cycle, and the laser test takes
+# minutes. A cross build runs the hub's core and configuration tests above.
+if(CMAKE_CROSSCOMPILING)
+  return()
+endif()
+
 # Real processes on loopback: needs coop-hub and coop-robot built first.
 coop_add_test(hub_loopback_test loopback_test.cpp LIBS coop::hub coop_hub_tools)
 target_compile_definitions(hub_loopback_test PRIVATE COOP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")

@@ -3,6 +3,11 @@ if(NOT TARGET coop_laser)
 endif()
 coop_add_test(test_scip_decoder test_scip_decoder.cpp LIBS coop::laser)
 coop_add_test(test_obstacle_extractor test_obstacle_extractor.cpp LIBS coop::laser)
+# The rest runs at the scanner's rate over loopback, or runs host programs:
+# native only (see tests/hub/CMakeLists.txt).
+if(CMAKE_CROSSCOMPILING)
+  return()
+endif()
 coop_add_test(test_laser_loopback test_laser_loopback.cpp LIBS coop::laser)
 
 # The decoder's fuzz target: every committed corpus input once, then ~20 s of fuzzing.
