@@ -32,38 +32,8 @@ constexpr double kPio2Mid = 6.07710050630396597660e-11;
 constexpr double kPio2Lo = 2.02226624879595063154e-21;
 }  // namespace sincos_detail
 
-/// Writes sin(x) and cos(x). Precondition: x finite and |x| < 1e5.
-template <typename Scalar>
-void sinCos(Scalar x, Scalar& s, Scalar& c) {
-  using namespace sincos_detail;
-  static_assert(std::is_floating_point<Scalar>::value, "sinCos needs a floating-point type");
-  // Round x * 2/pi to the nearest integer without a branch or a libm call:
-  // adding 1.5 * 2^(mantissa bits) pushes the fraction out of the mantissa.
-  const Scalar magic =
-      std::is_same<Scalar, float>::value ? Scalar(12582912.0f) : Scalar(6755399441055744.0);
-  const Scalar shifted = x * Scalar(kTwoOverPi) + magic;
-  const Scalar k = shifted - magic;
-  const Scalar r = ((x - k * Scalar(kPio2Hi)) - k * Scalar(kPio2Mid)) - k * Scalar(kPio2Lo);
-  const Scalar z = r * r;
-  const Scalar ps =
-      Scalar(kS2) + z * (Scalar(kS3) + z * (Scalar(kS4) + z * (Scalar(kS5) + z * Scalar(kS6))));
-  const Scalar sin_r = r + r * z * (Scalar(kS1) + z * ps);
-  const Scalar pc =
-      Scalar(kC1) +
-      z * (Scalar(kC2) +
-           z * (Scalar(kC3) + z * (Scalar(kC4) + z * (Scalar(kC5) + z * Scalar(kC6)))));
-  const Scalar cos_r = Scalar(1) - Scalar(0.5) * z + z * z * pc;
-  // Quadrant k mod 4 selects (sin, cos) among (s, c), (c, -s), (-s, -c), (-c, s),
-  // through constant tables instead of branches.
-  const int quadrant = static_cast<int>(static_cast<long long>(k) & 3);
-  static constexpr signed char kSinFromSin[4] = {1, 0, -1, 0};
-  static constexpr signed char kSinFromCos[4] = {0, 1, 0, -1};
-  s = Scalar(kSinFromSin[quadrant]) * sin_r + Scalar(kSinFromCos[quadrant]) * cos_r;
-  c = Scalar(kSinFromSin[quadrant]) * cos_r - Scalar(kSinFromCos[quadrant]) * sin_r;
-}
-
-/// sinCos for every coefficient of a fixed-size array at once (vectorised by
-/// Eigen). The same kernel and the same bits as the scalar version.
+/// sin and cos of every coefficient of a fixed-size array at once (vectorised
+/// by Eigen). Precondition: every x finite and |x| < 1e5.
 template <typename Derived>
 void sinCosArray(const Eigen::ArrayBase<Derived>& x, Eigen::ArrayBase<Derived>& s_out,
                  Eigen::ArrayBase<Derived>& c_out) {
@@ -94,6 +64,20 @@ void sinCosArray(const Eigen::ArrayBase<Derived>& x, Eigen::ArrayBase<Derived>& 
   // sin x = flip * (even sin_r + odd cos_r); cos x = flip * (even cos_r - odd sin_r).
   s_out = flip * (even * sin_r + odd * cos_r);
   c_out = flip * (even * cos_r - odd * sin_r);
+}
+
+/// Writes sin(x) and cos(x): the array kernel on one coefficient (the same
+/// bits as sinCosArray). Precondition: x finite and |x| < 1e5.
+template <typename Scalar>
+void sinCos(Scalar x, Scalar& s, Scalar& c) {
+  static_assert(std::is_floating_point<Scalar>::value, "sinCos needs a floating-point type");
+  using One = Eigen::Array<Scalar, 1, 1>;
+  const One in = One::Constant(x);
+  One s_out;
+  One c_out;
+  sinCosArray(in, s_out, c_out);
+  s = s_out(0);
+  c = c_out(0);
 }
 
 }  // namespace coop
