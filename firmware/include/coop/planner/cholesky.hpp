@@ -98,7 +98,15 @@ COOP_UNROLL
 template <typename Scalar, int M, int N, typename RDerived, typename HDerived>
 void addGramLower(const Eigen::MatrixBase<RDerived>& R, Eigen::MatrixBase<HDerived>& H) {
   static_assert(RDerived::RowsAtCompileTime == M && RDerived::ColsAtCompileTime == N, "block size");
-  const Eigen::Matrix<Scalar, M, N> B = R;
+  // A contiguous copy, coefficient by coefficient: Eigen's debug-build
+  // aliasing check on a copy from a transpose trips GCC 12's
+  // -Wmaybe-uninitialized (a false positive).
+  Eigen::Matrix<Scalar, M, N> B;
+COOP_UNROLL
+  for (int c = 0; c < N; ++c) {
+COOP_UNROLL
+    for (int r = 0; r < M; ++r) B(r, c) = R(r, c);
+  }
 COOP_UNROLL
   for (int c = 0; c < N; ++c) {
 COOP_UNROLL
