@@ -6,7 +6,6 @@
 // depend on the input.
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 
@@ -70,7 +69,6 @@ void prepare(const Params<Scalar, Model>& params, const RobotSetup<Scalar>& robo
   for (auto& a : ws.was_active) a.setZero();
   ws.R.setZero();
   ws.t.setZero();
-  ws.sum_w.fill(Scalar(0));
   ws.cost_offset.fill(Scalar(0));
 }
 
@@ -109,12 +107,9 @@ void evaluatePoi(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar, M
   const auto k = static_cast<std::size_t>(j);
   const Vec3<Scalar> x = poiAt(ws, j);
   const ObstacleMoments<Scalar> m = obstacleMoments(params, ws, x, ws.was_active[k], switches);
-  const Scalar S = m.S;
-  const Vec3<Scalar>& D = m.D;
-  const Scalar E = m.E;
-  const Scalar root = std::sqrt(S);
+  const Scalar root = std::sqrt(m.S);
   // 1 / sqrt(S) for S > 0 and 0 for S = 0, without a branch or an overflow.
-  const Scalar inv_root = root / std::max(S, std::numeric_limits<Scalar>::min());
+  const Scalar inv_root = root / std::max(m.S, std::numeric_limits<Scalar>::min());
   const int row = kTransportRows + 3 * j;
   if (kAllPois[k] == Poi::kObject) {
     ws.Jv = ws.J_obj.template topRows<3>();
@@ -126,11 +121,10 @@ void evaluatePoi(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar, M
   } else {
     ws.R.template middleRows<3>(row).noalias() = (root * ws.Lobs_t) * ws.Jv;
   }
-  const Vec3<Scalar> LtKD = ws.Lobs_tK * D;
+  const Vec3<Scalar> LtKD = ws.Lobs_tK * m.D;
   const Vec3<Scalar> target = inv_root * LtKD;
   ws.t.template segment<3>(row) = target;
-  ws.sum_w[k] = S;
-  ws.cost_offset[k] = E - target.squaredNorm();
+  ws.cost_offset[k] = m.E - target.squaredNorm();
 }
 
 /// The joint-limit term: inside limit_margin of a limit, weight

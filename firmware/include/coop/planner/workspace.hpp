@@ -41,9 +41,8 @@ struct PlannerWorkspace {
   Eigen::Matrix<Scalar, kStackRows, kDof> R;
   Eigen::Matrix<Scalar, kStackRows, 1> t;
 
-  /// Per POI: sum of activations S_j, and E_j = sum s (K d)^T W_obs (K d) - |t_j|^2
-  /// (what the cost needs beyond |R_j qdot - t_j|^2).
-  std::array<Scalar, kPoiCount> sum_w{};
+  /// Per POI: E_j = sum s (K d)^T W_obs (K d) - |t_j|^2 (what the cost needs
+  /// beyond |R_j qdot - t_j|^2).
   std::array<Scalar, kPoiCount> cost_offset{};
   std::array<SlotArray, kPoiCount> was_active{};  ///< 1 where the pair's weight was > 0
 
