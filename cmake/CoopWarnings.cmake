@@ -4,7 +4,10 @@ add_library(coop::settings ALIAS coop_settings)
 target_compile_options(coop_settings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
   # No fused multiply-add: results are reproducible across x86-64 and ARM.
-  -ffp-contract=off)
+  -ffp-contract=off
+  # sqrt never sets errno (nothing reads it), so GCC may vectorise loops with
+  # sqrt in them; the bare-metal toolchains set the same.
+  -fno-math-errno)
 if(COOP_WERROR)
   target_compile_options(coop_settings INTERFACE -Werror)
 endif()

@@ -14,11 +14,15 @@
 #include "coop/kinematics/types.hpp"
 
 // Full unrolling of the fixed-size loops (fewer instructions, more code).
-// Flash-constrained builds define COOP_PLANNER_COMPACT to keep GCC's choice.
+// Flash-constrained builds define COOP_PLANNER_COMPACT to keep GCC's choice,
+// except in the factorisation (COOP_UNROLL_ALWAYS): rolled, its triangular
+// loops took 4x the instructions (787 against 193 per 7x7 factorisation on
+// the M7, -O2), and unrolled they cost about 1 KB of flash.
+#define COOP_UNROLL_ALWAYS _Pragma("GCC unroll 8")
 #if defined(COOP_PLANNER_COMPACT)
 #define COOP_UNROLL
 #else
-#define COOP_UNROLL _Pragma("GCC unroll 8")
+#define COOP_UNROLL COOP_UNROLL_ALWAYS
 #endif
 
 namespace coop {
@@ -33,18 +37,18 @@ class FixedCholesky {
   using Vector = Eigen::Matrix<Scalar, N, 1>;
 
   void compute(const Matrix& A) {
-COOP_UNROLL
+COOP_UNROLL_ALWAYS
     for (int j = 0; j < N; ++j) {
       Scalar d = A(j, j);
-COOP_UNROLL
+COOP_UNROLL_ALWAYS
       for (int k = 0; k < j; ++k) d -= L_(j, k) * L_(j, k);
       d = std::sqrt(std::max(d, std::numeric_limits<Scalar>::min()));
       L_(j, j) = d;
       inv_diag_(j) = Scalar(1) / d;
-COOP_UNROLL
+COOP_UNROLL_ALWAYS
       for (int i = j + 1; i < N; ++i) {
         Scalar s = A(i, j);
-COOP_UNROLL
+COOP_UNROLL_ALWAYS
         for (int k = 0; k < j; ++k) s -= L_(i, k) * L_(j, k);
         L_(i, j) = s * inv_diag_(j);
       }
@@ -93,13 +97,19 @@ COOP_UNROLL
   Vector inv_diag_ = Vector::Zero();
 };
 
-/// lower(H.topLeft(N, N)) += R^T R for an M x N block R (the upper triangle
-/// is not touched).
-template <typename Scalar, int M, int N, typename RDerived, typename HDerived>
-void addGramLower(const Eigen::MatrixBase<RDerived>& R, Eigen::MatrixBase<HDerived>& H) {
+/// lower(H.topLeft(N, N)) += R^T R (kAdd) or = R^T R, for an M x N block R
+/// (the upper triangle is not touched).
+template <typename Scalar, int M, int N, bool kAdd, typename RDerived, typename HDerived>
+void gramLower(const Eigen::MatrixBase<RDerived>& R, Eigen::MatrixBase<HDerived>& H) {
   static_assert(RDerived::RowsAtCompileTime == M && RDerived::ColsAtCompileTime == N, "block size");
-  // A contiguous copy, coefficient by coefficient: Eigen's debug-build
-  // aliasing check on a copy from a transpose trips GCC 12's
+#if defined(COOP_PLANNER_COMPACT)
+  // Scalar FPUs (the Cortex-M builds): R is read in place, a copy would only
+  // add loads and stores.
+  const RDerived& B = R.derived();
+#else
+  // A contiguous copy, coefficient by coefficient, so that the dot products
+  // vectorise (also when R is a transpose); coefficient-wise because Eigen's
+  // debug-build aliasing check on a copy from a transpose trips GCC 12's
   // -Wmaybe-uninitialized (a false positive).
   Eigen::Matrix<Scalar, M, N> B;
 COOP_UNROLL
@@ -107,11 +117,31 @@ COOP_UNROLL
 COOP_UNROLL
     for (int r = 0; r < M; ++r) B(r, c) = R(r, c);
   }
+#endif
 COOP_UNROLL
   for (int c = 0; c < N; ++c) {
 COOP_UNROLL
-    for (int r = c; r < N; ++r) H(r, c) += B.col(r).dot(B.col(c));
+    for (int r = c; r < N; ++r) {
+      const Scalar g = B.col(r).dot(B.col(c));
+      if constexpr (kAdd) {
+        H(r, c) += g;
+      } else {
+        H(r, c) = g;
+      }
+    }
   }
+}
+
+/// lower(H.topLeft(N, N)) += R^T R for an M x N block R.
+template <typename Scalar, int M, int N, typename RDerived, typename HDerived>
+void addGramLower(const Eigen::MatrixBase<RDerived>& R, Eigen::MatrixBase<HDerived>& H) {
+  gramLower<Scalar, M, N, true>(R, H);
+}
+
+/// lower(H.topLeft(N, N)) = R^T R for an M x N block R (no zeroing first).
+template <typename Scalar, int M, int N, typename RDerived, typename HDerived>
+void setGramLower(const Eigen::MatrixBase<RDerived>& R, Eigen::MatrixBase<HDerived>& H) {
+  gramLower<Scalar, M, N, false>(R, H);
 }
 
 }  // namespace coop

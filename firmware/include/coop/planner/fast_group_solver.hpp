@@ -126,8 +126,8 @@ bool restoreConstraint(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar,
   for (int i = 0; i < iterations; ++i) {
     evaluateKinematics(robot, ws, q);
     const Vec6<Scalar> x = poseError(b_T_obj_d, ws.b_T_obj);
-    Mat6<Scalar> G = Mat6<Scalar>::Zero();
-    addGramLower<Scalar, kDof, 6>(ws.J_obj.transpose(), G);
+    Mat6<Scalar> G;  // only its lower triangle is written and read
+    setGramLower<Scalar, kDof, 6>(ws.J_obj.transpose(), G);
     G.diagonal().array() += Scalar(16) * std::numeric_limits<Scalar>::epsilon() * G.trace();
     ws.chol6.compute(G);
     const JointVector<Scalar, Model> free = q + ws.J_obj.transpose() * ws.chol6.solve(x);
@@ -254,8 +254,8 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     const Vec6<Scalar> xdot = ws.xdot;
     // J J^T = L L^T, Y = L^-1 J: lambda = -(J J^T)^-1 J Theta, and the
     // projector onto the null space of J is I - Y^T Y.
-    Mat6<Scalar> G = Mat6<Scalar>::Zero();
-    addGramLower<Scalar, kDof, 6>(J.transpose(), G);
+    Mat6<Scalar> G;  // only its lower triangle is written and read
+    setGramLower<Scalar, kDof, 6>(J.transpose(), G);
     G.diagonal().array() += Scalar(16) * eps * G.trace();
     ws.chol6.compute(G);
     Eigen::Matrix<Scalar, 6, kDof> Y = J;

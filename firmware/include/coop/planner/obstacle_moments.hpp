@@ -22,15 +22,20 @@ Scalar smoothstep(Scalar x) {
   return x * x * (Scalar(3) - Scalar(2) * x);
 }
 
-/// The sum of a fixed-size array in a fixed pairwise order (halves added
-/// element by element, which vectorises; the same order on every target).
+/// The sum of a fixed-size array in a fixed pairwise order: the halves added
+/// element by element, down to one (vectorises; the same order on every
+/// target). By reference and always inlined: at -O2 a by-value copy was a
+/// memcpy call per sum on the Cortex-M, and the call itself 4 % of its cycle.
 template <typename Scalar, std::size_t N>
-Scalar fixedSum(std::array<Scalar, N> a) {
+[[gnu::always_inline]] inline Scalar fixedSum(const std::array<Scalar, N>& a) {
   static_assert(N > 0 && (N & (N - 1)) == 0, "a power-of-two slot count");
-  for (std::size_t half = N / 2; half > 0; half /= 2) {
-    for (std::size_t n = 0; n < half; ++n) a[n] += a[n + half];
+  if constexpr (N == 1) {
+    return a[0];
+  } else {
+    std::array<Scalar, N / 2> half;
+    for (std::size_t n = 0; n < N / 2; ++n) half[n] = a[n] + a[n + N / 2];
+    return fixedSum(half);
   }
-  return a[0];
 }
 
 template <typename Scalar>

@@ -47,8 +47,8 @@ bool groupSystem(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p
 template <typename Scalar, typename Model>
 Scalar objectDamping(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar, Model>& ws,
                      bool cold) {
-  Mat6<Scalar> G = Mat6<Scalar>::Zero();
-  addGramLower<Scalar, Model::kDof, 6>(ws.J_obj.transpose(), G);
+  Mat6<Scalar> G;  // only its lower triangle is written and read
+  setGramLower<Scalar, Model::kDof, 6>(ws.J_obj.transpose(), G);
   G.template triangularView<Eigen::StrictlyUpper>() = G.transpose();
   return dampingMuSquared(smallestEigenvalue(G, ws.sigma_vector, cold), params.damping_sigma);
 }
@@ -80,8 +80,8 @@ CoordinatedStepInfo<Scalar> coordinatedStep(const RobotSetup<Scalar>& robot,
   ws.chol.forwardSubstitute(ws.Y);
   JointVector<Scalar, Model> z = ws.b;
   ws.chol.forwardSubstitute(z);
-  Mat6<Scalar> M = Mat6<Scalar>::Zero();
-  addGramLower<Scalar, kDof, 6>(ws.Y, M);
+  Mat6<Scalar> M;  // only its lower triangle is written and read
+  setGramLower<Scalar, kDof, 6>(ws.Y, M);
   const Vec6<Scalar> r = ws.xdot - ws.Y.transpose() * z;
   info.mu2 = objectDamping(params, ws, cold);
   M.diagonal().array() += info.mu2;

@@ -46,6 +46,17 @@ void prepare(const Params<Scalar, Model>& params, const RobotSetup<Scalar>& robo
   const Mat3<Scalar> Q_iso = Scalar(ws.Q_obs.trace() / Scalar(3)) * Mat3<Scalar>::Identity();
   ws.q_obs_isotropic = (ws.Q_obs - Q_iso).cwiseAbs().maxCoeff() == Scalar(0);
   ws.W3_K_mpb.noalias() = params.W3 * params.K_mpb;
+  // Diagonal joint-space gains (the paper's scalars) turn three 7x7
+  // matrix-vector products per step into element-wise ones.
+  const auto off_diagonal = [](const auto& M) {
+    return (M - typename PlannerWorkspace<Scalar, Model>::MatJ(M.diagonal().asDiagonal()))
+        .cwiseAbs()
+        .maxCoeff();
+  };
+  ws.joint_terms_diagonal =
+      off_diagonal(params.W3) == Scalar(0) && off_diagonal(params.K_mpb) == Scalar(0);
+  ws.w3_diagonal = params.W3.diagonal();
+  ws.k_mpb_diagonal = params.K_mpb.diagonal();
   for (int i = 0; i < Model::kDof; ++i) {
     ws.q_lo(i) = Scalar(Model::kQMin[static_cast<std::size_t>(i)]);
     ws.q_hi(i) = Scalar(Model::kQMax[static_cast<std::size_t>(i)]);
@@ -151,15 +162,21 @@ void assembleSystem(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar
                     const JointVector<Scalar, Model>& q) {
   constexpr int kRows = kStackRows - kFirstRow;
   const JointVector<Scalar, Model> to_best = params.q_mpb - q;
-  ws.qdot_mpb.noalias() = params.K_mpb * to_best;
   ws.A = params.W3;
   ws.A.diagonal() += ws.lim_w;
+  if (ws.joint_terms_diagonal) {
+    ws.qdot_mpb = ws.k_mpb_diagonal.cwiseProduct(to_best);
+    ws.b = ws.w3_diagonal.cwiseProduct(ws.qdot_mpb);
+  } else {
+    ws.qdot_mpb.noalias() = params.K_mpb * to_best;
+    ws.b.noalias() = ws.W3_K_mpb * to_best;
+  }
   // R^T R over whole columns of R (contiguous in memory: the dot products
   // vectorise). The zero entries of the elbow's and wrist's rows, in the
   // columns of the joints after their frames, cost less this way than the
-  // short per-block products that would skip them.
+  // short per-block products that would skip them (measured: more
+  // instructions on both the host and the M7).
   addGramLower<Scalar, kRows, Model::kDof>(ws.R.template bottomRows<kRows>(), ws.A);
-  ws.b.noalias() = ws.W3_K_mpb * to_best;
   ws.b += ws.lim_w.cwiseProduct(ws.lim_v);
   ws.b.noalias() +=
       ws.R.template bottomRows<kRows>().transpose() * ws.t.template bottomRows<kRows>();
@@ -192,7 +209,9 @@ void addJointCosts(const Params<Scalar, Model>& params, const PlannerWorkspace<S
   const JointVector<Scalar, Model> e = ws.qdot - ws.qdot_mpb;
   const JointVector<Scalar, Model> el = ws.qdot - ws.lim_v;
   cost.obs += Scalar(0.5) * obs * dt;
-  cost.mpb += Scalar(0.5) * e.dot(params.W3 * e) * dt;
+  const Scalar mpb =
+      ws.joint_terms_diagonal ? e.dot(ws.w3_diagonal.cwiseProduct(e)) : e.dot(params.W3 * e);
+  cost.mpb += Scalar(0.5) * mpb * dt;
   cost.lim += Scalar(0.5) * ws.lim_w.dot(el.cwiseProduct(el)) * dt;
 }
 

@@ -53,16 +53,19 @@ struct PlannerWorkspace {
   SlotArray in_use;      ///< 1 live, 0 empty
 
   /// Per-call constants derived from Params.
-  Mat6<Scalar> L1t;             ///< W1 = L1 L1^T, upper factor L1^T
-  Mat3<Scalar> Lobs_t;          ///< W_obs = L L^T, upper factor L^T
-  Mat3<Scalar> Lobs_tK;         ///< L^T K_obs
-  Mat3<Scalar> Q_obs;           ///< K_obs^T W_obs K_obs
-  bool q_obs_isotropic = true;  ///< Q_obs is a multiple of the identity
-  bool w1_diagonal = true;      ///< W1 is diagonal
-  bool wobs_diagonal = true;    ///< W_obs is diagonal
-  MatJ W3_K_mpb;                ///< W3 K_mpb
-  Joints q_lo;                  ///< lower position limits [rad]
-  Joints q_hi;                  ///< upper position limits [rad]
+  Mat6<Scalar> L1t;                  ///< W1 = L1 L1^T, upper factor L1^T
+  Mat3<Scalar> Lobs_t;               ///< W_obs = L L^T, upper factor L^T
+  Mat3<Scalar> Lobs_tK;              ///< L^T K_obs
+  Mat3<Scalar> Q_obs;                ///< K_obs^T W_obs K_obs
+  bool q_obs_isotropic = true;       ///< Q_obs is a multiple of the identity
+  bool w1_diagonal = true;           ///< W1 is diagonal
+  bool wobs_diagonal = true;         ///< W_obs is diagonal
+  MatJ W3_K_mpb;                     ///< W3 K_mpb
+  bool joint_terms_diagonal = true;  ///< W3 and K_mpb are diagonal
+  Joints w3_diagonal;                ///< diag(W3)
+  Joints k_mpb_diagonal;             ///< diag(K_mpb)
+  Joints q_lo;                       ///< lower position limits [rad]
+  Joints q_hi;                       ///< upper position limits [rad]
 
   /// The step's system A qdot = b (lower triangle of A is used).
   MatJ A;
