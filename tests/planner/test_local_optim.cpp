@@ -30,9 +30,9 @@ TEST(LocalOptim, AtTheReadyPoseWithTheGoalReachedAndNoObstacleStaysAtQmpb) {
 // The velocity step of Eq. (9)-(10) makes the gradient of g0 vanish:
 // dg0/dqdot = J^T W1 (J qdot - xdot) + sum J_v^T W2 (J_v qdot - v) + W3 (qdot - qdot_mpb) = 0,
 // checked here for one step against an independent evaluation of every term.
-TEST(LocalOptim, TheVelocityStepZeroesTheGradientOfG0) {
+// `params`: the weights and gains to check with (T_itr and limit_margin are set here).
+void expectTheVelocityStepZeroesTheGradientOfG0(Params<double> params) {
   PaperScenario<> s;
-  Params<double> params;
   params.T_itr = params.dt_itr;  // exactly one step: q_d0 = q + qdot * dt
   params.limit_margin = 1e-9;    // keep the (beyond-paper) limit term out of the check
   std::mt19937 rng(3);
@@ -80,6 +80,35 @@ TEST(LocalOptim, TheVelocityStepZeroesTheGradientOfG0) {
     ++checked;
   }
   EXPECT_GT(checked, 150);
+}
+
+TEST(LocalOptim, TheVelocityStepZeroesTheGradientOfG0) {
+  expectTheVelocityStepZeroesTheGradientOfG0(Params<double>{});
+}
+
+// Full (non-diagonal) weights and gains take the planner's general paths
+// (triangular whitening, the second obstacle moment, dense joint-space terms)
+// instead of the diagonal shortcuts the paper's scalars allow.
+TEST(LocalOptim, TheVelocityStepZeroesTheGradientOfG0WithFullMatrices) {
+  Params<double> params;
+  Eigen::Matrix<double, 6, 6> B6 = Eigen::Matrix<double, 6, 6>::Identity();
+  B6(1, 0) = 0.3;
+  B6(4, 2) = -0.2;
+  B6(5, 3) = 0.1;
+  params.W1 = B6 * B6.transpose();
+  params.K_trp = 3.0 * Eigen::Matrix<double, 6, 6>::Identity() + 0.2 * (B6 + B6.transpose());
+  Mat3<double> B3 = Mat3<double>::Identity();
+  B3(1, 0) = 0.4;
+  B3(2, 1) = -0.3;
+  params.W_obs = 30.0 * B3 * B3.transpose();
+  params.K_obs = 2.0 * Mat3<double>::Identity() + 0.3 * (B3 - B3.transpose());
+  Eigen::Matrix<double, 7, 7> B7 = Eigen::Matrix<double, 7, 7>::Identity();
+  B7(3, 1) = 0.5;
+  B7(6, 0) = -0.3;
+  B7(5, 4) = 0.2;
+  params.W3 = 0.2 * B7 * B7.transpose();
+  params.K_mpb = Eigen::Matrix<double, 7, 7>::Identity() + 0.2 * B7.transpose();
+  expectTheVelocityStepZeroesTheGradientOfG0(params);
 }
 
 TEST(LocalOptim, ReachesAMovedGoalAndItsCostsAreNonNegative) {
