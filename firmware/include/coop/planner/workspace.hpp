@@ -62,8 +62,8 @@ struct PlannerWorkspace {
   bool wobs_diagonal = true;         ///< W_obs is diagonal
   MatJ W3_K_mpb;                     ///< W3 K_mpb
   bool joint_terms_diagonal = true;  ///< W3 and K_mpb are diagonal
-  Joints w3_diagonal;                ///< diag(W3)
-  Joints k_mpb_diagonal;             ///< diag(K_mpb)
+  Joints w3_diagonal;                ///< diag(W3), contiguous (W3's own is strided)
+  Joints k_mpb_diagonal;             ///< diag(K_mpb), contiguous
   Joints q_lo;                       ///< lower position limits [rad]
   Joints q_hi;                       ///< upper position limits [rad]
 
