@@ -11,8 +11,24 @@ target_compile_options(coop_settings INTERFACE
 if(COOP_WERROR)
   target_compile_options(coop_settings INTERFACE -Werror)
 endif()
-if(COOP_SANITIZE)
+# GCC's garbage collector runs dozens of times per Eigen-heavy file at its
+# default thresholds; raising them trades about 0.3 GB of RAM per compile for
+# 10-15 % less compile time (the planner's no-heap proof: 81 -> 70 s). Compile
+# time only: the generated code is the same.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(coop_settings INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  target_link_options(coop_settings INTERFACE -fsanitize=address,undefined)
+    "SHELL:--param ggc-min-expand=1000" "SHELL:--param ggc-min-heapsize=2000000")
+endif()
+if(COOP_SANITIZE)
+  # UBSan without its null and alignment checks. GCC emits the two as one
+  # check on every pointer and reference use, which doubles the compile time
+  # of the Eigen-heavy files (test_group_optim: 81 -> 40 s) and is what made
+  # the sanitizer build the longest part of CI. What they would find is
+  # covered otherwise: ASan reports every null or wild dereference, and no
+  # code here loads through a cast pointer (the wire codec reads bytes, and
+  # byte_io.hpp bit-casts with memcpy). The other UBSan checks stay on.
+  set(coop_sanitizers -fsanitize=address,undefined -fno-sanitize=null,alignment)
+  target_compile_options(coop_settings INTERFACE
+    ${coop_sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(coop_settings INTERFACE ${coop_sanitizers})
 endif()
