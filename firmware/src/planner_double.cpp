@@ -2,6 +2,7 @@
 #include "coop/planner/instances.hpp"
 
 namespace coop {
+COOP_AGREEMENT_INSTANCES(, double)
 COOP_PLANNER_INSTANCES(, double, PandaModel)
 namespace detail {
 COOP_PLANNER_DETAIL_INSTANCES(, double, PandaModel)

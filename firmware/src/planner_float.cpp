@@ -2,5 +2,6 @@
 #include "coop/planner/instances.hpp"
 
 namespace coop {
+COOP_AGREEMENT_INSTANCES(, float)
 COOP_PLANNER_INSTANCES(, float, PandaModel)
 }  // namespace coop

@@ -10,17 +10,23 @@ if(CMAKE_CROSSCOMPILING)
 endif()
 coop_add_test(test_laser_loopback test_laser_loopback.cpp LIBS coop::laser)
 
-# The decoder's fuzz target: every committed corpus input once, then ~20 s of fuzzing.
+# The decoder's fuzz target: every committed corpus input once, then ~20 s of
+# fuzzing. The fuzzer is the same clang build in every preset, so the timed
+# run happens once, in the sanitizer build (host-debug); the others replay the
+# corpus.
 if(TARGET coop-scip-fuzz)
   set(_corpus ${PROJECT_SOURCE_DIR}/hub/laser/fuzz/corpus)
   file(GLOB _inputs CONFIGURE_DEPENDS ${_corpus}/*)
-  set(_work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
-  file(MAKE_DIRECTORY ${_work})
   add_test(NAME laser_fuzz_corpus COMMAND ${COOP_SCIP_FUZZER} ${_inputs})
-  add_test(NAME laser_fuzz_20s
-           COMMAND ${COOP_SCIP_FUZZER} -max_total_time=20 -max_len=16384 -timeout=10
-                   -print_final_stats=1 ${_work} ${_corpus})
-  set_tests_properties(laser_fuzz_corpus laser_fuzz_20s PROPERTIES LABELS fuzz TIMEOUT 120)
+  set_tests_properties(laser_fuzz_corpus PROPERTIES LABELS fuzz TIMEOUT 120)
+  if(COOP_SANITIZE)
+    set(_work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
+    file(MAKE_DIRECTORY ${_work})
+    add_test(NAME laser_fuzz_20s
+             COMMAND ${COOP_SCIP_FUZZER} -max_total_time=20 -max_len=16384 -timeout=10
+                     -print_final_stats=1 ${_work} ${_corpus})
+    set_tests_properties(laser_fuzz_20s PROPERTIES LABELS fuzz TIMEOUT 120)
+  endif()
 endif()
 
 # The emulator and the watch tool as a user runs them.

@@ -37,9 +37,14 @@ add_custom_command(
   VERBATIM)
 add_custom_target(wire_decoder_fuzzer ALL DEPENDS ${fuzzer})
 
-# Every committed input, then about 20 s of mutation from them (into a scratch corpus).
+# Every committed input, then 30 s of mutation from them (into a scratch
+# corpus). The fuzzer is the same clang build in every preset, so the timed run
+# happens once, in the sanitizer build (host-debug).
 add_test(NAME wire_decoder_fuzz_corpus
          COMMAND ${fuzzer} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+if(NOT COOP_SANITIZE)
+  return()
+endif()
 # New inputs go to a scratch folder in the build tree, never into the committed corpus.
 add_test(NAME wire_decoder_fuzz_30s
          COMMAND sh -c "rm -rf fuzz_scratch && mkdir -p fuzz_scratch fuzz_artifacts && exec \"$0\" -max_total_time=30 -max_len=400 -rss_limit_mb=1024 -print_final_stats=1 -seed=1 -artifact_prefix=fuzz_artifacts/ fuzz_scratch \"$1\""

@@ -9,6 +9,7 @@
 // instantiate it themselves.
 
 #include "coop/kinematics/panda_model.hpp"
+#include "coop/planner/agreement.hpp"
 #include "coop/planner/group_optim.hpp"
 #include "coop/planner/local_optim.hpp"
 
@@ -46,7 +47,15 @@
       PlannerWorkspace<SCALAR, MODEL>&, const JointVector<SCALAR, MODEL>&, const Vec6<SCALAR>&,   \
       const Transform<SCALAR>&, int&, Eigen::Matrix<SCALAR, MODEL::kDof + 6, 1>&);
 
+// The agreement's pose mean (a 4x4 eigensolver) for a team's proposals:
+// about 6 s of compile time in every file that agrees on a pose.
+#define COOP_AGREEMENT_INSTANCES(PREFIX, SCALAR)                                          \
+  PREFIX template Status poseMean<SCALAR, kMaxRobots>(const PoseSet<SCALAR, kMaxRobots>&, \
+                                                      Transform<SCALAR>&);
+
 namespace coop {
+COOP_AGREEMENT_INSTANCES(extern, double)
+COOP_AGREEMENT_INSTANCES(extern, float)
 COOP_PLANNER_INSTANCES(extern, double, PandaModel)
 COOP_PLANNER_INSTANCES(extern, float, PandaModel)
 namespace detail {
