@@ -20,9 +20,15 @@ for g in "${groups[@]}"; do
   done <"$list"
 done
 
+# A plain name asks for the native package: with libsodium-dev installed for
+# several architectures, dpkg-query answers once per instance. Packages of
+# architecture "all" have no native-arch name and are asked for by name.
+native=$(dpkg --print-architecture)
 missing=()
 for pkg in "${wanted[@]}"; do
-  status=$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)
+  query=$pkg
+  [[ $pkg == *:* ]] || { dpkg-query -W "$pkg:$native" >/dev/null 2>&1 && query=$pkg:$native; }
+  status=$(dpkg-query -W -f='${Status}' "$query" 2>/dev/null || true)
   [ "$status" = "install ok installed" ] || missing+=("$pkg")
 done
 [ ${#missing[@]} -eq 0 ] && exit 0

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # The test command: installs what is missing, then configures, builds and runs
-# every test of every preset: host (Release), host-debug (ASan+UBSan), the
-# bare-metal cortex-m7 and cortex-m4f images under qemu-system-arm, and the
-# Linux targets armhf and aarch64 under qemu-user.
+# every test of the default presets: host (Release), host-debug (ASan+UBSan),
+# and the bare-metal cortex-m7 and cortex-m4f images under qemu-system-arm.
+# The Linux targets run on request (scripts/test.sh armhf aarch64): with them
+# the run takes 25 minutes here, too close to CI's 30 (README, "Cross-compiling").
 # Usage: scripts/test.sh [PRESET ...]   (e.g. scripts/test.sh host: one preset)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 presets=("$@")
-[ ${#presets[@]} -gt 0 ] || presets=(host host-debug cortex-m7 cortex-m4f armhf aarch64)
+[ ${#presets[@]} -gt 0 ] || presets=(host host-debug cortex-m7 cortex-m4f)
 groups=(host laser net bench)
 for p in "${presets[@]}"; do
   case "$p" in
