@@ -22,7 +22,7 @@ endif()
 if(COOP_SANITIZE)
   # UBSan without its null and alignment checks. GCC emits the two as one
   # check on every pointer and reference use, which doubles the compile time
-  # of the Eigen-heavy files (test_group_optim: 81 -> 40 s) and is what made
+  # of the Eigen-heavy files (test_group_optim: about 80 -> 40 s) and is what made
   # the sanitizer build the longest part of CI. What they would find is
   # covered otherwise: ASan reports every null or wild dereference, and no
   # code here loads through a cast pointer (the wire codec reads bytes, and
