@@ -29,6 +29,11 @@ else()
   set(COOP_NO_HEAP_PROOFS OFF)
 endif()
 
+# The fuzzers (tests/wire/fuzz, tests/laser) are the same clang builds in
+# every preset, so their timed runs happen once, in the sanitizer build
+# (host-debug); the other presets replay the committed corpora only.
+set(COOP_TIMED_FUZZING ${COOP_SANITIZE})
+
 # coop_add_test(NAME SOURCES... [LIBS ...]): a GoogleTest executable registered with ctest.
 function(coop_add_test name)
   cmake_parse_arguments(arg "" "" "LIBS" ${ARGN})

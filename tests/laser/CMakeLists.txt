@@ -11,15 +11,13 @@ endif()
 coop_add_test(test_laser_loopback test_laser_loopback.cpp LIBS coop::laser)
 
 # The decoder's fuzz target: every committed corpus input once, then ~20 s of
-# fuzzing. The fuzzer is the same clang build in every preset, so the timed
-# run happens once, in the sanitizer build (host-debug); the others replay the
-# corpus.
+# fuzzing (COOP_TIMED_FUZZING, tests/CMakeLists.txt).
 if(TARGET coop-scip-fuzz)
   set(_corpus ${PROJECT_SOURCE_DIR}/hub/laser/fuzz/corpus)
   file(GLOB _inputs CONFIGURE_DEPENDS ${_corpus}/*)
   add_test(NAME laser_fuzz_corpus COMMAND ${COOP_SCIP_FUZZER} ${_inputs})
   set_tests_properties(laser_fuzz_corpus PROPERTIES LABELS fuzz TIMEOUT 120)
-  if(COOP_SANITIZE)
+  if(COOP_TIMED_FUZZING)
     set(_work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
     file(MAKE_DIRECTORY ${_work})
     add_test(NAME laser_fuzz_20s

@@ -38,11 +38,10 @@ add_custom_command(
 add_custom_target(wire_decoder_fuzzer ALL DEPENDS ${fuzzer})
 
 # Every committed input, then 30 s of mutation from them (into a scratch
-# corpus). The fuzzer is the same clang build in every preset, so the timed run
-# happens once, in the sanitizer build (host-debug).
+# corpus; COOP_TIMED_FUZZING, tests/CMakeLists.txt).
 add_test(NAME wire_decoder_fuzz_corpus
          COMMAND ${fuzzer} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
-if(NOT COOP_SANITIZE)
+if(NOT COOP_TIMED_FUZZING)
   return()
 endif()
 # New inputs go to a scratch folder in the build tree, never into the committed corpus.
