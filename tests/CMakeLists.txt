@@ -19,12 +19,14 @@ target_include_directories(coop_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(coop_test_support PUBLIC coop::kinematics coop::settings)
 
 # The no-heap proofs with Eigen's runtime guard (kinematics, planner) build
-# the guarded code at -O0 with every Eigen assert live: the slowest files of
-# a build. They run in the host Release build only: the code and the proof do
-# not depend on the target or on the sanitizers, and the bare-metal images
-# prove the same at link time (firmware/targets/cortex-m).
+# the guarded code with every Eigen assert live, with clang because GCC takes
+# minutes over it (cmake/CoopClangCompile.cmake). They run in the host Release
+# build only: the code and the proof do not depend on the target or on the
+# sanitizers, and the bare-metal images prove the same at link time
+# (firmware/targets/cortex-m).
 if(NOT COOP_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
   set(COOP_NO_HEAP_PROOFS ON)
+  include(${PROJECT_SOURCE_DIR}/cmake/CoopClangCompile.cmake)
 else()
   set(COOP_NO_HEAP_PROOFS OFF)
 endif()

@@ -7,12 +7,13 @@ coop_add_test(test_pose_mean test_pose_mean.cpp LIBS coop::kinematics)
 # No heap: always built without NDEBUG so that Eigen's runtime no-malloc guard
 # (an eigen_assert) is live, and with matrices initialised to NaN so that any
 # read of an unset coefficient shows up in the results.
-# Host Release build only (COOP_NO_HEAP_PROOFS, tests/CMakeLists.txt).
+# Compiled by clang at -O0, like the planner's proof (tests/planner). Host
+# Release build only (COOP_NO_HEAP_PROOFS, tests/CMakeLists.txt).
 if(COOP_NO_HEAP_PROOFS)
-  coop_add_test(test_kinematics_no_heap test_no_heap.cpp LIBS coop::kinematics)
+  coop_add_test(test_kinematics_no_heap LIBS coop::kinematics)
   target_compile_definitions(test_kinematics_no_heap PRIVATE EIGEN_RUNTIME_NO_MALLOC
                                                              EIGEN_INITIALIZE_MATRICES_BY_NAN)
-  target_compile_options(test_kinematics_no_heap PRIVATE -UNDEBUG)
+  coop_compile_with_clang(test_kinematics_no_heap test_no_heap.cpp OPTIONS -UNDEBUG -O0)
 endif()
 
 # KDL is a host-only reference peer.

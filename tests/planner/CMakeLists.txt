@@ -7,18 +7,20 @@ coop_add_test(test_joint_pd test_joint_pd.cpp LIBS coop::planner)
 # No heap, with Eigen's runtime guard live (no NDEBUG) and NaN-initialised
 # matrices, one executable per scalar. -O0: the proof does not depend on
 # optimisation, and optimising the guarded planner (every Eigen assert live)
-# takes many minutes. Host Release build only (COOP_NO_HEAP_PROOFS, tests/CMakeLists.txt).
+# takes many minutes. Compiled by clang (cmake/CoopClangCompile.cmake: GCC takes
+# about 100 s per scalar, clang about 20). Host Release build only
+# (COOP_NO_HEAP_PROOFS, tests/CMakeLists.txt).
 if(COOP_NO_HEAP_PROOFS)
   set(scalars double float)
   set(suites PlannerNoHeapDouble PlannerNoHeapFloat)
   foreach(scalar suite IN ZIP_LISTS scalars suites)
     set(name test_planner_no_heap_${scalar})
-    coop_add_test(${name} test_planner_no_heap.cpp LIBS coop::firmware)
+    coop_add_test(${name} LIBS coop::firmware)
     target_compile_definitions(${name} PRIVATE EIGEN_RUNTIME_NO_MALLOC
                                                EIGEN_INITIALIZE_MATRICES_BY_NAN
                                                COOP_NO_HEAP_SCALAR=${scalar}
                                                COOP_NO_HEAP_SUITE=${suite})
-    target_compile_options(${name} PRIVATE -UNDEBUG -O0)
+    coop_compile_with_clang(${name} test_planner_no_heap.cpp OPTIONS -UNDEBUG -O0)
   endforeach()
 endif()
 

@@ -47,11 +47,14 @@
       PlannerWorkspace<SCALAR, MODEL>&, const JointVector<SCALAR, MODEL>&, const Vec6<SCALAR>&,   \
       const Transform<SCALAR>&, int&, Eigen::Matrix<SCALAR, MODEL::kDof + 6, 1>&);
 
-// The agreement's pose mean (a 4x4 eigensolver) for a team's proposals:
-// about 6 s of compile time in every file that agrees on a pose.
-#define COOP_AGREEMENT_INSTANCES(PREFIX, SCALAR)                                          \
-  PREFIX template Status poseMean<SCALAR, kMaxRobots>(const PoseSet<SCALAR, kMaxRobots>&, \
-                                                      Transform<SCALAR>&);
+// The agreement's pose mean: its 4x4 eigensolver (detail::meanFromSums, one
+// per scalar for sets of any capacity) costs about 6 s of compile time in
+// every file that agrees on a pose.
+#define COOP_AGREEMENT_INSTANCES(PREFIX, SCALAR)                                                \
+  PREFIX template Status poseMean<SCALAR, kMaxRobots>(const PoseSet<SCALAR, kMaxRobots>&,       \
+                                                      Transform<SCALAR>&);                      \
+  PREFIX template Status detail::meanFromSums<SCALAR>(const Mat4<SCALAR>&, const Vec3<SCALAR>&, \
+                                                      SCALAR, Transform<SCALAR>&);
 
 namespace coop {
 COOP_AGREEMENT_INSTANCES(extern, double)
