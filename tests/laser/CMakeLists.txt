@@ -9,6 +9,7 @@ if(CMAKE_CROSSCOMPILING)
   return()
 endif()
 coop_add_test(test_laser_loopback test_laser_loopback.cpp LIBS coop::laser)
+coop_add_test(test_option_values test_option_values.cpp LIBS coop_laser_tool_options)
 
 # The decoder's fuzz target: every committed corpus input once, then ~20 s of
 # fuzzing (COOP_TIMED_FUZZING, tests/CMakeLists.txt).
@@ -32,3 +33,7 @@ add_test(NAME laser_sim_watch_smoke
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim_watch_smoke.sh ${CMAKE_BINARY_DIR}/bin
                  ${CMAKE_CURRENT_SOURCE_DIR}/stick_scene.json)
 set_tests_properties(laser_sim_watch_smoke PROPERTIES TIMEOUT 60)
+# Bad option values: a clear message naming the option and exit status 2.
+add_test(NAME laser_tools_reject_bad_values
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_values.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(laser_tools_reject_bad_values PROPERTIES TIMEOUT 60)

@@ -11,10 +11,12 @@
 #include "coop/laser/error.hpp"
 #include "coop/laser/laser_client.hpp"
 #include "coop/laser/obstacle_extractor.hpp"
+#include "option_values.hpp"
 
 namespace {
 
 using coop::laser::LaserError;
+using coop::laser::OptionError;
 using coop::laser::Vec3d;
 
 void usage(std::FILE* out) {
@@ -29,25 +31,6 @@ void usage(std::FILE* out) {
                "  --background N        scans learned as background (default 20; 0 = none)\n"
                "  --paper-robots        self-filter the paper's two robots in the ready pose\n"
                "  --duration S          stop after S seconds (default 10; 0 = forever)\n");
-}
-
-std::vector<double> numbers(const char* s, std::size_t n, const char* what) {
-  std::vector<double> v;
-  const char* p = s;
-  while (*p) {
-    char* end = nullptr;
-    v.push_back(std::strtod(p, &end));
-    if (end == p) break;
-    p = *end == ',' ? end + 1 : end;
-    if (*end != ',' && *end != '\0') break;
-  }
-  if (v.size() != n) throw LaserError(std::string("bad value for ") + what + ": " + s);
-  return v;
-}
-
-Vec3d vec(const char* s, const char* what) {
-  const auto v = numbers(s, 3, what);
-  return Vec3d(v[0], v[1], v[2]);
 }
 
 }  // namespace
@@ -78,28 +61,29 @@ int main(int argc, char** argv) {
           endpoint = optarg;
           break;
         case 'o':
-          origin = vec(optarg, "--mount-origin");
+          origin = parseVector(optarg, "--mount-origin");
           break;
         case 'f':
-          forward = vec(optarg, "--mount-forward");
+          forward = parseVector(optarg, "--mount-forward");
           break;
         case 'n':
-          normal = vec(optarg, "--mount-normal");
+          normal = parseVector(optarg, "--mount-normal");
           break;
         case 'r': {
-          const auto v = numbers(optarg, 6, "--roi");
+          const auto v = parseNumberList(optarg, "--roi", 6);
           config.roi_min = Vec3d(v[0], v[1], v[2]);
           config.roi_max = Vec3d(v[3], v[4], v[5]);
           break;
         }
         case 'b':
-          config.background_scans = static_cast<int>(numbers(optarg, 1, "--background")[0]);
+          config.background_scans =
+              static_cast<int>(parseInteger(optarg, "--background", 0, 1000000));
           break;
         case 'p':
           paper_robots = true;
           break;
         case 'd':
-          duration = numbers(optarg, 1, "--duration")[0];
+          duration = parseNumber(optarg, "--duration", 0.0, 1e9);
           break;
         case 'h':
           usage(stdout);
@@ -158,6 +142,9 @@ int main(int argc, char** argv) {
     }
     client.stop();
     return client.stats().scans > 0 ? 0 : 1;
+  } catch (const OptionError& e) {
+    std::fprintf(stderr, "coop-laser-watch: %s\n", e.what());
+    return 2;
   } catch (const LaserError& e) {
     std::fprintf(stderr, "coop-laser-watch: %s\n", e.what());
     return 1;

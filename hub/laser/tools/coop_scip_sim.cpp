@@ -18,6 +18,7 @@
 
 #include "coop/laser/error.hpp"
 #include "coop/laser/scip_simulator.hpp"
+#include "option_values.hpp"
 
 namespace {
 
@@ -80,22 +81,9 @@ bool followRobots(const std::string& path, coop::laser::Scene& scene, timespec& 
   }
 }
 
-int toInt(const char* s, const char* what) {
-  char* end = nullptr;
-  const long v = std::strtol(s, &end, 10);
-  if (*s == '\0' || *end != '\0' || v < 0 || v > 1000000000) {
-    throw coop::laser::LaserError(std::string("bad value for ") + what + ": " + s);
-  }
-  return static_cast<int>(v);
-}
-
-double toDouble(const char* s, const char* what) {
-  char* end = nullptr;
-  const double v = std::strtod(s, &end);
-  if (*s == '\0' || *end != '\0' || !(v >= 0.0)) {
-    throw coop::laser::LaserError(std::string("bad value for ") + what + ": " + s);
-  }
-  return v;
+// A count or a duration in ms: an integer in [0, 10^9] (int-sized).
+int toCount(const char* text, const char* option) {
+  return static_cast<int>(coop::laser::parseInteger(text, option, 0, 1000000000L));
 }
 
 }  // namespace
@@ -138,28 +126,29 @@ int main(int argc, char** argv) {
           scene_file = optarg;
           break;
         case 'P':
-          options.scan_period_s = toInt(optarg, "--period-ms") / 1000.0;
+          options.scan_period_s =
+              static_cast<double>(parseInteger(optarg, "--period-ms", 1, 60000)) / 1000.0;
           break;
         case 'n':
-          noise = toDouble(optarg, "--noise");
+          noise = parseNumber(optarg, "--noise", 0.0, 1.0);
           break;
         case 'd':
-          duration = toDouble(optarg, "--duration");
+          duration = parseNumber(optarg, "--duration", 0.0, 1e9);
           break;
         case 'c':
-          options.faults.bad_checksum_every = toInt(optarg, "--bad-checksum-every");
+          options.faults.bad_checksum_every = toCount(optarg, "--bad-checksum-every");
           break;
         case 't':
-          options.faults.truncate_every = toInt(optarg, "--truncate-every");
+          options.faults.truncate_every = toCount(optarg, "--truncate-every");
           break;
         case 'e':
-          options.faults.error_status_every = toInt(optarg, "--error-status-every");
+          options.faults.error_status_every = toCount(optarg, "--error-status-every");
           break;
         case 'x':
-          options.faults.disconnect_every = toInt(optarg, "--disconnect-every");
+          options.faults.disconnect_every = toCount(optarg, "--disconnect-every");
           break;
         case 'D':
-          options.faults.down_s = toInt(optarg, "--down-ms") / 1000.0;
+          options.faults.down_s = toCount(optarg, "--down-ms") / 1000.0;
           break;
         case 'R':
           robots_from = optarg;
@@ -195,8 +184,7 @@ int main(int argc, char** argv) {
     } else {
       const std::size_t colon = listen.rfind(':');
       if (colon == std::string::npos) throw LaserError("--listen needs HOST:PORT");
-      const int port = toInt(listen.c_str() + colon + 1, "--listen port");
-      if (port > 65535) throw LaserError("--listen: port out of range");
+      const long port = parseInteger(listen.c_str() + colon + 1, "--listen port", 0, 65535);
       sim.listenTcp(listen.substr(0, colon), static_cast<std::uint16_t>(port));
       std::printf("coop-scip-sim: serving SCIP 2.0 on %s:%u\n", listen.substr(0, colon).c_str(),
                   static_cast<unsigned>(sim.port()));
@@ -219,6 +207,9 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(sim.scansSent()),
                 static_cast<unsigned long long>(sim.connections()));
     return 0;
+  } catch (const OptionError& e) {
+    std::fprintf(stderr, "coop-scip-sim: %s\n", e.what());
+    return 2;
   } catch (const LaserError& e) {
     std::fprintf(stderr, "coop-scip-sim: %s\n", e.what());
     return 1;
