@@ -19,9 +19,14 @@ Transform<double> testGrasp() {
   return ee_T_obj;
 }
 
-TEST(Jacobian, PoiLinearJacobiansMatchFiniteDifferences) {
-  std::mt19937 rng(42);
-  const Transform<double> ee_T_obj = testGrasp();
+// The largest |central difference - analytic column| over kSamples random
+// configurations and every joint: `jacobian(data)` gives the analytic
+// Jacobian at data's configuration, `difference(plus, minus)` the change of
+// the quantity between the configurations one step above and below a joint.
+template <typename AnalyticJacobian, typename Difference>
+double worstCentralDifferenceError(unsigned seed, AnalyticJacobian jacobian,
+                                   Difference difference) {
+  std::mt19937 rng(seed);
   KinematicsData<double> data;
   KinematicsData<double> plus;
   KinematicsData<double> minus;
@@ -29,37 +34,7 @@ TEST(Jacobian, PoiLinearJacobiansMatchFiniteDifferences) {
   for (int n = 0; n < kSamples; ++n) {
     const JointVector<double> q = test::randomJoints(rng);
     forwardKinematics(data, q);
-    for (const Poi poi : kAllPois) {
-      LinearJacobian<double> Jv;
-      poiLinearJacobian(data, ee_T_obj, poi, Jv);
-      for (int i = 0; i < PandaModel::kDof; ++i) {
-        JointVector<double> qp = q;
-        JointVector<double> qm = q;
-        qp(i) += kStep;
-        qm(i) -= kStep;
-        forwardKinematics(plus, qp);
-        forwardKinematics(minus, qm);
-        const Vec3<double> fd =
-            (poiPosition(plus, ee_T_obj, poi) - poiPosition(minus, ee_T_obj, poi)) / (2 * kStep);
-        worst = std::max(worst, (fd - Jv.col(i)).cwiseAbs().maxCoeff());
-      }
-    }
-  }
-  EXPECT_LT(worst, 1e-6);
-}
-
-TEST(Jacobian, ObjectJacobianMatchesFiniteDifferencesOfPoseError) {
-  std::mt19937 rng(43);
-  const Transform<double> ee_T_obj = testGrasp();
-  KinematicsData<double> data;
-  KinematicsData<double> plus;
-  KinematicsData<double> minus;
-  double worst = 0.0;
-  for (int n = 0; n < kSamples; ++n) {
-    const JointVector<double> q = test::randomJoints(rng);
-    forwardKinematics(data, q);
-    Jacobian<double> J;
-    objectJacobian(data, ee_T_obj, J);
+    const auto J = jacobian(data);
     for (int i = 0; i < PandaModel::kDof; ++i) {
       JointVector<double> qp = q;
       JointVector<double> qm = q;
@@ -67,12 +42,43 @@ TEST(Jacobian, ObjectJacobianMatchesFiniteDifferencesOfPoseError) {
       qm(i) -= kStep;
       forwardKinematics(plus, qp);
       forwardKinematics(minus, qm);
-      // The pose error of the + pose relative to the - pose is [dp; dtheta] in the base.
-      const Vec6<double> fd =
-          poseError(objectPose(plus, ee_T_obj), objectPose(minus, ee_T_obj)) / (2 * kStep);
+      const auto fd = (difference(plus, minus) / (2 * kStep)).eval();
       worst = std::max(worst, (fd - J.col(i)).cwiseAbs().maxCoeff());
     }
   }
+  return worst;
+}
+
+TEST(Jacobian, PoiLinearJacobiansMatchFiniteDifferences) {
+  const Transform<double> ee_T_obj = testGrasp();
+  for (const Poi poi : kAllPois) {
+    const double worst = worstCentralDifferenceError(
+        42,
+        [&](const KinematicsData<double>& data) {
+          LinearJacobian<double> Jv;
+          poiLinearJacobian(data, ee_T_obj, poi, Jv);
+          return Jv;
+        },
+        [&](const KinematicsData<double>& plus, const KinematicsData<double>& minus) {
+          return Vec3<double>(poiPosition(plus, ee_T_obj, poi) - poiPosition(minus, ee_T_obj, poi));
+        });
+    EXPECT_LT(worst, 1e-6) << toString(poi);
+  }
+}
+
+TEST(Jacobian, ObjectJacobianMatchesFiniteDifferencesOfPoseError) {
+  const Transform<double> ee_T_obj = testGrasp();
+  const double worst = worstCentralDifferenceError(
+      43,
+      [&](const KinematicsData<double>& data) {
+        Jacobian<double> J;
+        objectJacobian(data, ee_T_obj, J);
+        return J;
+      },
+      // The pose error of the + pose relative to the - pose is [dp; dtheta] in the base.
+      [&](const KinematicsData<double>& plus, const KinematicsData<double>& minus) {
+        return poseError(objectPose(plus, ee_T_obj), objectPose(minus, ee_T_obj));
+      });
   EXPECT_LT(worst, 1e-6);
 }
 
