@@ -3,7 +3,7 @@
 # every test of the default presets: host (Release), host-debug (ASan+UBSan),
 # and the bare-metal cortex-m7 and cortex-m4f images under qemu-system-arm.
 # The Linux targets run on request (scripts/test.sh armhf aarch64): with them
-# the run takes 25 minutes here, too close to CI's 30 (README, "Cross-compiling").
+# the run takes 25-27 minutes here, too close to CI's 30 (README, "Cross-compiling").
 # Usage: scripts/test.sh [PRESET ...]   (e.g. scripts/test.sh host: one preset)
 set -euo pipefail
 cd "$(dirname "$0")/.."
