@@ -47,14 +47,16 @@
       PlannerWorkspace<SCALAR, MODEL>&, const JointVector<SCALAR, MODEL>&, const Vec6<SCALAR>&,   \
       const Transform<SCALAR>&, int&, Eigen::Matrix<SCALAR, MODEL::kDof + 6, 1>&);
 
-// The agreement's pose mean: its 4x4 eigensolver (detail::meanFromSums, one
-// per scalar for sets of any capacity) costs about 6 s of compile time in
-// every file that agrees on a pose.
-#define COOP_AGREEMENT_INSTANCES(PREFIX, SCALAR)                                                \
-  PREFIX template Status poseMean<SCALAR, kMaxRobots>(const PoseSet<SCALAR, kMaxRobots>&,       \
-                                                      Transform<SCALAR>&);                      \
-  PREFIX template Status detail::meanFromSums<SCALAR>(const Mat4<SCALAR>&, const Vec3<SCALAR>&, \
-                                                      SCALAR, Transform<SCALAR>&);
+// The agreement's pose mean (a 4x4 eigensolver) for a team's proposals,
+// for the largest team and for a pair (the paper's team of two, which the
+// targets' cycle uses): about 6 s of compile time per scalar in every file
+// that agrees on a pose. Not split into a scalar-only solver function: that
+// changed GCC's inlining in the whole M7 image and added 1.4 M instructions
+// (9 %) to its cycle.
+#define COOP_AGREEMENT_INSTANCES(PREFIX, SCALAR)                                          \
+  PREFIX template Status poseMean<SCALAR, kMaxRobots>(const PoseSet<SCALAR, kMaxRobots>&, \
+                                                      Transform<SCALAR>&);                \
+  PREFIX template Status poseMean<SCALAR, 2>(const PoseSet<SCALAR, 2>&, Transform<SCALAR>&);
 
 namespace coop {
 COOP_AGREEMENT_INSTANCES(extern, double)

@@ -36,31 +36,6 @@ struct PoseSet {
   void clear() { size = 0; }
 };
 
-namespace detail {
-
-/// The mean pose from the weighted sums of one set: `M` = sum w q q^T,
-/// `position_sum` = sum w p, `total` = sum w (> 0). Templated on the scalar
-/// only, so that the 4x4 eigensolver is compiled once per scalar, whatever
-/// the capacity of the sets that call it. Errors as poseMean's.
-template <typename Scalar>
-Status meanFromSums(const Mat4<Scalar>& M, const Vec3<Scalar>& position_sum, Scalar total,
-                    Transform<Scalar>& mean) {
-  Eigen::SelfAdjointEigenSolver<Mat4<Scalar>> eig(M);
-  if (eig.info() != Eigen::Success) return Status::kIllConditioned;
-  // Eigenvalues ascend; a (near) double top eigenvalue means no unique mean.
-  const Scalar top = eig.eigenvalues()(3);
-  const Scalar gap_tolerance = Scalar(64) * Eigen::NumTraits<Scalar>::epsilon() * total;
-  if (top - eig.eigenvalues()(2) <= gap_tolerance) return Status::kIllConditioned;
-  Vec4<Scalar> v = eig.eigenvectors().col(3);
-  if (v(0) < Scalar(0)) v = -v;
-  const Quat<Scalar> q(v(0), v(1), v(2), v(3));
-  mean.R = rotationFromQuaternion(q);
-  mean.p = position_sum / total;
-  return Status::kOk;
-}
-
-}  // namespace detail
-
 /// Writes the weighted mean of `set` into `mean`.
 /// Errors (mean untouched): kInvalidArgument for an empty set or a weight that
 /// is not positive, kNonFinite for a non-finite pose or weight,
@@ -82,7 +57,18 @@ Status poseMean(const PoseSet<Scalar, kMaxPoses>& set, Transform<Scalar>& mean) 
     position += w * set.poses[i].p;
     total += w;
   }
-  return detail::meanFromSums(M, position, total, mean);
+  Eigen::SelfAdjointEigenSolver<Mat4<Scalar>> eig(M);
+  if (eig.info() != Eigen::Success) return Status::kIllConditioned;
+  // Eigenvalues ascend; a (near) double top eigenvalue means no unique mean.
+  const Scalar top = eig.eigenvalues()(3);
+  const Scalar gap_tolerance = Scalar(64) * Eigen::NumTraits<Scalar>::epsilon() * total;
+  if (top - eig.eigenvalues()(2) <= gap_tolerance) return Status::kIllConditioned;
+  Vec4<Scalar> v = eig.eigenvectors().col(3);
+  if (v(0) < Scalar(0)) v = -v;
+  const Quat<Scalar> q(v(0), v(1), v(2), v(3));
+  mean.R = rotationFromQuaternion(q);
+  mean.p = position / total;
+  return Status::kOk;
 }
 
 }  // namespace coop
