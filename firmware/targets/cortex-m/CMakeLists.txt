@@ -81,10 +81,19 @@ set_tests_properties(cortex_m.planner_cycle_matches_host PROPERTIES TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "PASS")
 coop_add_memory_test(coop_planner_image 16384 65536)
 # Constant time (issue 6 asks it of the M7; the M4F's counts are the
-# README's figures for that target).
+# README's figures for that target). The ceiling holds the cycle to 2 % above
+# the README's figure (M7 14.65 M, M4F 14.11 M instructions): GCC's inlining
+# across the image is fragile, and an unrelated header change once added 9 %
+# to the M7 cycle unnoticed. Lower it with the README when the cycle gets cheaper.
+if(COOP_TARGET_SCALAR STREQUAL "float")
+  set(cycle_ceiling 14400000)
+else()
+  set(cycle_ceiling 14950000)
+endif()
 add_test(NAME cortex_m.planner_cycle_constant_time
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/count_instructions.sh 1
                  paper_stick,no_obstacle,obstacle_at_every_poi,near_singularity,near_joint_limits
                  ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:coop_planner_image>)
 set_tests_properties(cortex_m.planner_cycle_constant_time PROPERTIES
-                     PASS_REGULAR_EXPRESSION "CONSTANT TIME OK" TIMEOUT 900)
+                     PASS_REGULAR_EXPRESSION "CONSTANT TIME OK" TIMEOUT 900
+                     ENVIRONMENT COOP_CYCLE_CEILING=${cycle_ceiling})

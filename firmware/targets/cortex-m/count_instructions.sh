@@ -14,6 +14,8 @@
 #   COUNTED_SCENARIOS: comma-separated scenario names whose cycles must agree
 #   to MAX_SPREAD_PERCENT (max/min - 1). MAX_SPREAD_PERCENT "-": only print
 #   "SCENARIO PHASE COUNT" per segment.
+#   COOP_CYCLE_CEILING (environment, optional): the largest counted cycle
+#   must not exceed it (a regression guard).
 set -euo pipefail
 max_spread=$1
 counted=$2
@@ -54,7 +56,8 @@ if [ "$max_spread" = "-" ]; then
   paste -d' ' <(printf '%s\n' "${segments[@]}") <(printf '%s\n' "${numbers[@]}")
   exit 0
 fi
-awk -v max_spread="$max_spread" -v counted="$counted" -v elapsed="$elapsed" '
+awk -v max_spread="$max_spread" -v counted="$counted" -v elapsed="$elapsed" \
+  -v ceiling="${COOP_CYCLE_CEILING:-}" '
   BEGIN { n = split(counted, names, ","); for (i = 1; i <= n; ++i) want[names[i]] = 1 }
   {
     scenario = $1; phase = $2; count = $3
@@ -74,5 +77,9 @@ awk -v max_spread="$max_spread" -v counted="$counted" -v elapsed="$elapsed" '
     spread = 100.0 * (max / min - 1.0)
     printf "cycle spread over {%s}: %.4f %% (limit %s %%), emulation %d s\n", counted, spread, max_spread, elapsed
     if (spread >= max_spread) { print "CONSTANT TIME VIOLATED"; exit 1 }
+    if (ceiling != "") {
+      printf "largest cycle %d instructions, ceiling %d\n", max, ceiling
+      if (max > ceiling + 0) { print "CYCLE OVER ITS CEILING"; exit 1 }
+    }
     print "CONSTANT TIME OK"
   }' < <(paste -d' ' <(printf '%s\n' "${segments[@]}") <(printf '%s\n' "${numbers[@]}"))
