@@ -24,11 +24,8 @@ function(coop_compile_with_clang target source)
   endif()
   get_filename_component(src ${source} ABSOLUTE)
   set(obj ${CMAKE_CURRENT_BINARY_DIR}/${target}.clang.o)
-  set(warnings -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
-               -ffp-contract=off -fno-math-errno)
-  if(COOP_WERROR)
-    list(APPEND warnings -Werror)
-  endif()
+  # The project's flags without GCC's own (cmake/CoopWarnings.cmake).
+  set(warnings ${COOP_COMMON_FLAGS})
   # Eigen first, as -isystem: clang then ignores the same directory in -I.
   set(eigen_inc $<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>)
   # Without the system include folder (GoogleTest's): as -I it would come

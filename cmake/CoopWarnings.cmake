@@ -1,7 +1,9 @@
 # Project-wide compile settings, applied through the coop_settings interface target.
 add_library(coop_settings INTERFACE)
 add_library(coop::settings ALIAS coop_settings)
-target_compile_options(coop_settings INTERFACE
+# The flags every compiler gets (also the clang-built objects,
+# cmake/CoopClangCompile.cmake); compiler-specific ones follow below.
+set(COOP_COMMON_FLAGS
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
   # No fused multiply-add: results are reproducible across x86-64 and ARM.
   -ffp-contract=off
@@ -9,8 +11,9 @@ target_compile_options(coop_settings INTERFACE
   # sqrt in them; the bare-metal toolchains set the same.
   -fno-math-errno)
 if(COOP_WERROR)
-  target_compile_options(coop_settings INTERFACE -Werror)
+  list(APPEND COOP_COMMON_FLAGS -Werror)
 endif()
+target_compile_options(coop_settings INTERFACE ${COOP_COMMON_FLAGS})
 # GCC's garbage collector runs dozens of times per Eigen-heavy file at its
 # default thresholds; raising them trades about 0.3 GB of RAM per compile for
 # 10-15 % less compile time (the planner's no-heap proof: 81 -> 70 s). Compile
