@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 namespace coop::laser {
 namespace {
@@ -31,40 +32,38 @@ bool readNumber(const char* begin, const char* stop, double& value) {
 }  // namespace
 
 double parseNumber(const char* text, const char* option, double lo, double hi) {
-  const std::string expected = "a number in [" + shortest(lo) + ", " + shortest(hi) + "]";
   double value = 0.0;
-  const char* stop = text;
-  while (*stop != '\0') ++stop;
-  if (!readNumber(text, stop, value) || value < lo || value > hi) fail(option, text, expected);
+  if (!readNumber(text, text + std::strlen(text), value) || value < lo || value > hi) {
+    fail(option, text, "a number in [" + shortest(lo) + ", " + shortest(hi) + "]");
+  }
   return value;
 }
 
 long parseInteger(const char* text, const char* option, long lo, long hi) {
-  const std::string expected =
-      "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   errno = 0;
   char* end = nullptr;
   const long value = std::strtol(text, &end, 10);
   if (end == text || *end != '\0' || errno != 0 || value < lo || value > hi) {
-    fail(option, text, expected);
+    fail(option, text, "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   }
   return value;
 }
 
 std::vector<double> parseNumberList(const char* text, const char* option, std::size_t count) {
-  const std::string expected = std::to_string(count) + " finite numbers separated by commas";
+  const auto bad = [&] {
+    fail(option, text, std::to_string(count) + " finite numbers separated by commas");
+  };
   std::vector<double> values;
   const char* begin = text;
   while (true) {
-    const char* stop = begin;
-    while (*stop != '\0' && *stop != ',') ++stop;
+    const char* stop = begin + std::strcspn(begin, ",");
     double value = 0.0;
-    if (!readNumber(begin, stop, value)) fail(option, text, expected);
+    if (!readNumber(begin, stop, value)) bad();
     values.push_back(value);
     if (*stop == '\0') break;
     begin = stop + 1;
   }
-  if (values.size() != count) fail(option, text, expected);
+  if (values.size() != count) bad();
   return values;
 }
 
