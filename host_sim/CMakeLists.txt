@@ -5,3 +5,7 @@ add_subdirectory(tools)
 if(NOT COOP_SANITIZE)
   add_subdirectory(bench)
 endif()
+# The MuJoCo simulator (needs the hub's code: HubCore, LaserFeed, the SCIP emulator).
+if(COOP_BUILD_HUB AND NOT COOP_SANITIZE)
+  add_subdirectory(sim)
+endif()

@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 presets=("$@")
 [ ${#presets[@]} -gt 0 ] || presets=(host host-debug cortex-m7 cortex-m4f)
-groups=(host laser net bench)
+groups=(host laser net bench sim)
 for p in "${presets[@]}"; do
   case "$p" in
     host | host-debug) ;;

@@ -78,9 +78,34 @@ LaserFeed::LaserFeed(const LaserSettings& settings, const std::vector<RobotBase>
   }
 }
 
+LaserFeed::LaserFeed(const LaserSettings& settings, const std::vector<RobotBase>& bases,
+                     HandedScans, HubCore::EventLog log)
+    : settings_(settings),
+      bases_(bases),
+      log_(std::move(log)),
+      extractor_(extractorConfig(settings)) {}
+
 LaserFeed::~LaserFeed() { stop(); }
 
-void LaserFeed::start() { client_->start(); }
+void LaserFeed::start() {
+  if (client_) client_->start();
+}
+
+void LaserFeed::pushScan(const laser::Scan& scan) {
+  scan_ = scan;
+  handed_new_ = true;
+  handed_time_s_ = scan.host_time_s;
+  ++handed_count_;
+}
+
+laser::LaserClientStats LaserFeed::clientStats() const {
+  if (client_) return client_->stats();
+  laser::LaserClientStats st;
+  st.scans = handed_count_;
+  return st;
+}
+
+bool LaserFeed::streaming() const { return client_ ? client_->streaming() : handed_count_ > 0; }
 
 void LaserFeed::stop() {
   if (client_) client_->stop();
@@ -92,7 +117,9 @@ void LaserFeed::update(HubCore& core, const std::vector<Obstacle<double>>& stati
   const std::string was_reason = reason_;
   bool new_scan = false;
   // Non-blocking: a newer scan than the last one taken, or nothing.
-  if (client_->waitForScan(scan_, seq_, seq_, 0.0)) {
+  const bool got = client_ ? client_->waitForScan(scan_, seq_, seq_, 0.0) : handed_new_;
+  handed_new_ = false;
+  if (got) {
     new_scan = true;
     bool complete = false;
     extractor_.setRobotBodies(robotBodies(core.robotViews(), bases_, complete));
@@ -108,7 +135,10 @@ void LaserFeed::update(HubCore& core, const std::vector<Obstacle<double>>& stati
     const auto cap = static_cast<std::size_t>(std::max(0, settings_.max_obstacles));
     if (tracks_.size() > cap) tracks_.resize(cap);  // nearest to the robots first
   }
-  if (client_->isStale(now_s)) {
+  const bool no_scan =
+      client_ ? client_->isStale(now_s)
+              : handed_count_ == 0 || now_s - handed_time_s_ > settings_.stale_timeout_s;
+  if (no_scan) {
     reason_ = "no scan";
     if (warm_scans_ > 0) {
       // Tracks from before the outage are not continued across it: they

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 
 #include "coop/laser/error.hpp"
 #include "coop/laser/scip_encoding.hpp"
@@ -92,6 +93,11 @@ double ScipSimulator::sceneTime() const { return steadySeconds() - t0_; }
 void ScipSimulator::setScene(const Scene& scene) {
   std::lock_guard<std::mutex> lock(scene_mutex_);
   scene_ = scene;
+}
+
+void ScipSimulator::setExternalRanges(std::vector<double> range_by_step) {
+  std::lock_guard<std::mutex> lock(scene_mutex_);
+  external_ranges_ = std::move(range_by_step);
 }
 
 void ScipSimulator::listenTcp(const std::string& host, std::uint16_t port) {
@@ -226,7 +232,11 @@ std::vector<std::uint32_t> ScipSimulator::render(int start, int end, int cluster
       const int step = start + g * cluster + k;
       if (step > end) break;
       const double theta = (step - p.afrt) * (2.0 * Scan::kPiD / p.ares);
-      double r = geometry.cast(theta);
+      double r = std::numeric_limits<double>::infinity();
+      if (external_ranges_.empty())
+        r = geometry.cast(theta);
+      else if (step >= 0 && static_cast<std::size_t>(step) < external_ranges_.size())
+        r = external_ranges_[static_cast<std::size_t>(step)];
       if (!std::isfinite(r)) continue;
       if (scene_.noise_m > 0.0) r += noise(rng_);
       const double mm = std::round(r * 1000.0);

@@ -43,12 +43,22 @@ class LaserFeed {
   /// a malformed sensor endpoint or mount pose.
   LaserFeed(const LaserSettings& settings, const std::vector<RobotBase>& bases,
             HubCore::EventLog log = {});
+  /// Scans handed in with pushScan() instead of read from a sensor (the
+  /// simulator's lockstep mode: the same extraction, tracking and staleness
+  /// rules on simulated time). settings.sensor is not opened.
+  struct HandedScans {};
+  LaserFeed(const LaserSettings& settings, const std::vector<RobotBase>& bases, HandedScans,
+            HubCore::EventLog log = {});
   ~LaserFeed();
   LaserFeed(const LaserFeed&) = delete;
   LaserFeed& operator=(const LaserFeed&) = delete;
 
   void start();
   void stop();
+
+  /// HandedScans mode: the newest scan (its host_time_s on the caller's
+  /// clock, the one update() is given); the next update() takes it.
+  void pushScan(const laser::Scan& scan);
 
   /// Call often (every wake-up of the hub loop): takes the newest scan if
   /// there is one, extracts obstacles with the robots' current bodies and
@@ -63,8 +73,8 @@ class LaserFeed {
   const std::string& staleReason() const { return reason_; }
   /// The confirmed tracks of the newest scan (at most max_obstacles).
   const std::vector<laser::TrackedObstacle>& tracks() const { return tracks_; }
-  laser::LaserClientStats clientStats() const { return client_->stats(); }
-  bool streaming() const { return client_->streaming(); }
+  laser::LaserClientStats clientStats() const;
+  bool streaming() const;
   bool backgroundReady() const { return extractor_.backgroundReady(); }
   const std::string& sensor() const { return settings_.sensor; }
 
@@ -72,7 +82,10 @@ class LaserFeed {
   LaserSettings settings_;
   std::vector<RobotBase> bases_;
   HubCore::EventLog log_;
-  std::unique_ptr<laser::LaserClient> client_;
+  std::unique_ptr<laser::LaserClient> client_;  ///< null in HandedScans mode
+  bool handed_new_ = false;                     ///< HandedScans: a scan not yet taken
+  double handed_time_s_ = 0.0;                  ///< HandedScans: time of the newest scan
+  std::uint64_t handed_count_ = 0;
   laser::ObstacleExtractor extractor_;
   laser::Scan scan_;
   std::uint64_t seq_ = 0;

@@ -56,6 +56,11 @@ class ScipSimulator {
   std::uint64_t connections() const { return connections_.load(); }
   /// Replaces the scene (thread-safe); the mount pose is taken from it too.
   void setScene(const Scene& scene);
+  /// Serves these ranges instead of rendering the scene (thread-safe): the
+  /// range [m] seen at each step 0, 1, ... (+inf: nothing hit). An outside
+  /// renderer (the MuJoCo simulator's ray caster) publishes every scan this
+  /// way; noise and the sensor's range limits still apply. Empty: the scene again.
+  void setExternalRanges(std::vector<double> range_by_step);
   /// Closes the current client connection now (a cable pulled).
   void dropClient() { drop_requested_ = true; }
 
@@ -72,6 +77,7 @@ class ScipSimulator {
   bool sendScan(int fd);
 
   Scene scene_;
+  std::vector<double> external_ranges_;  ///< by step; empty: render scene_
   SimOptions options_;
   std::mutex scene_mutex_;
   std::mt19937 rng_;

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# coop-sim on bad input: exit status 2, one clear line naming the problem,
+# and nothing left in the run folder's place.
+set -u
+sim=$1
+routine=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail=0
+expect() {  # expect WORD... -- ARGS: exit 2 and stderr containing WORDS
+  local want=$1; shift
+  local err
+  err=$("$sim" --out "$work/run" --no-plots --quiet "$@" 2>&1 >/dev/null)
+  local rc=$?
+  if [ "$rc" -ne 2 ] || [[ "$err" != *"$want"* ]]; then
+    echo "FAIL: coop-sim $* -> exit $rc, '$err' (wanted 2 and '$want')"; fail=1
+  else
+    echo "ok: coop-sim $* -> $err"
+  fi
+  if [ -e "$work/run" ] || [ -e "$work/run.partial" ]; then
+    echo "FAIL: coop-sim $* left a run folder behind"; fail=1
+  fi
+}
+expect "unknown option --bogus" --bogus
+expect "missing value for --object" --routine "$routine" --object
+expect "bad value for --object: 'brick'" --object brick
+expect "bad value for --period-ms" --period-ms 0
+expect "bad value for --period-ms" --period-ms nan
+expect "cannot open the routine file $work/none.json" --routine "$work/none.json"
+printf '{"duration_s": 1, "stick": {"keyframes": [{"t": 0, "x": 0, "z": 1}]}, "speed": 3}' >"$work/extra.json"
+expect '$.speed: unknown key' --routine "$work/extra.json"
+printf '{"duration_s": 1, "stick": {"keyframes": [' >"$work/cut.json"
+expect 'not valid JSON' --routine "$work/cut.json"
+expect "--kill-hub-at needs --live" --kill-hub-at 1
+expect "unexpected argument 'extra'" extra
+mkdir "$work/exists"
+err=$("$sim" --out "$work/exists" --quiet 2>&1 >/dev/null); rc=$?
+if [ "$rc" -ne 2 ] || [[ "$err" != *"exists already"* ]]; then echo "FAIL: existing run folder -> $rc '$err'"; fail=1; fi
+"$sim" --version | grep -q '^coop-sim ' || { echo "FAIL: --version"; fail=1; }
+"$sim" --help | grep -q -- '--routine' || { echo "FAIL: --help"; fail=1; }
+[ "$fail" -eq 0 ] && echo "coop-sim bad input: all refused"
+exit "$fail"
