@@ -104,10 +104,13 @@ class LiveHub {
       std::ifstream in(dir_ + "/hub.port");
       int port = 0;
       if (in >> port && port > 0) return static_cast<std::uint16_t>(port);
-      if (!child_->running() || child_->waitFor(std::chrono::milliseconds(0)) >= 0) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    throw SimError("the hub (" + program_ + ") did not start: see " + dir_ + "/hub.log");
+    std::ifstream log(dir_ + "/hub.log");
+    std::string line, last;
+    while (std::getline(log, line))
+      if (!line.empty()) last = line;
+    throw SimError("the hub (" + program_ + ") did not start" + (last.empty() ? "" : ": " + last));
   }
   void kill() {
     if (child_) {
@@ -208,6 +211,11 @@ RunResult run(const Routine& routine, const ExperimentOptions& o) {
     nc.robot_session = o.live ? static_cast<std::uint32_t>(linux_target::randomSessionId())
                               : static_cast<std::uint32_t>(1000 + r);
     if (nc.robot_session == 0) nc.robot_session = 1;
+    // Live: the robots plan one after another in this process, so the last
+    // proposal leaves a few milliseconds into the cycle; wait for the
+    // agreement up to half the period (the node's 2 ms default suits robots
+    // planning side by side).
+    nc.agreement_deadline_ns = static_cast<std::int64_t>(o.period_s * 0.5e9);
     robots.push_back(std::make_unique<SimRobot<Scalar>>(nc, auth,
                                                         layout.robots[static_cast<std::size_t>(r)],
                                                         params, o.coordinated, layout.q_start, dt));
@@ -363,10 +371,7 @@ RunResult run(const Routine& routine, const ExperimentOptions& o) {
         spent[i] += secondsSince(t0);
         plan_times.push_back(spent[i] * 1e3);
         plan_ms_row[i] = spent[i] * 1e3;
-        const long delay =
-            o.live ? std::max<long>(1, std::lround(std::ceil(secondsSince(cycle_wall) / dt)))
-                   : latency_ticks;
-        pending[i] = Pending{tick + delay, q_ref, reports[i]};
+        pending[i] = Pending{tick + latency_ticks, q_ref, reports[i]};
         switch (reports[i].mode) {
           case node::CycleMode::kAgreed:
             ++st.cycles_agreed;
@@ -382,6 +387,13 @@ RunResult run(const Routine& routine, const ExperimentOptions& o) {
             break;
         }
         last_report[i] = reports[i];
+      }
+      if (o.live) {
+        // Live: the references take effect when they are ready, all of them
+        // on the same tick (the robots plan one after another in this
+        // process; on their own computers they would plan side by side).
+        const long ready = std::max<long>(1, std::lround(std::ceil(secondsSince(cycle_wall) / dt)));
+        for (Pending& p : pending) p.tick = tick + ready;
       }
     }
     for (int r = 0; r < n_robots; ++r) {

@@ -12,5 +12,5 @@ add_test(NAME sim.command_line_rejects_bad_input
                  ${PROJECT_SOURCE_DIR}/host_sim/sim/routines/short.json)
 add_test(NAME sim.live_hub_restart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_restart.sh $<TARGET_FILE:coop-sim>
-                 ${PROJECT_SOURCE_DIR}/host_sim/sim/routines/short.json)
+                 ${PROJECT_SOURCE_DIR}/host_sim/sim/routines/live_test.json)
 set_tests_properties(sim.live_hub_restart PROPERTIES TIMEOUT 300 RUN_SERIAL ON)

@@ -8,7 +8,7 @@ sim=$1
 routine=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$sim" --live --routine "$routine" --kill-hub-at 3 --hub-down 1 --out "$work/run" --no-plots --quiet
+"$sim" --live --routine "$routine" --kill-hub-at 7 --hub-down 1 --out "$work/run" --no-plots --quiet
 python3 - "$work/run" <<'PY'
 import csv, json, sys
 run = sys.argv[1]
@@ -29,9 +29,11 @@ check(r["peak_moment"] <= 0.1, "coordinated peak moment %.1f %% of uncoordinated
 check(c["contact_steps"] == 0, "no contact with the stick")
 rows = list(csv.DictReader(open(run + "/coordinated.csv")))
 check(len(rows) >= int(c["duration_s"] / 0.01) - 1, "every cycle is in the CSV (%d rows)" % len(rows))
-after = [r for r in rows if float(r["time_s"]) > 6.0]
-check(after and all(r["r1_mode"] == "agreed" or r["r2_mode"] == "agreed" for r in after[-50:]),
-      "the team resumed: the last cycles are agreed")
+after = [r for r in rows if float(r["time_s"]) > 10.0]
+modes = [r[k] for r in after for k in ("r1_mode", "r2_mode")]
+agreed = sum(m == "agreed" for m in modes) / max(1, len(modes))
+check(after and agreed >= 0.5 and not any(m in ("holding", "waiting") for m in modes),
+      "the team resumed: from 10 s on %.0f %% of the cycles agreed, none holding" % (100 * agreed))
 for f in ("coordinated_timing.csv", "uncoordinated_timing.csv", "hub.log", "routine.json"):
     try:
         open(run + "/" + f).close()
