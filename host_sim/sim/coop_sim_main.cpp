@@ -48,7 +48,8 @@ constexpr const char* kUsage =
     "  --no-plots         skip the plots (python3-matplotlib)\n"
     "  --quiet            no progress lines\n"
     "  --help, --version\n"
-    "exit status: 0 done, 1 a run failed, 2 bad input (option, routine, file)\n";
+    "exit status: 0 done, 2 bad input (an option, a routine, a file, a model MuJoCo refuses,\n"
+    "a hub that does not start), 1 any other failure\n";
 
 [[noreturn]] void usageError(const std::string& what) {
   std::fprintf(stderr, "coop-sim: %s (coop-sim --help lists the options)\n", what.c_str());
@@ -259,7 +260,12 @@ int main(int argc, char** argv) {
       }
     }
   } catch (const SimError& e) {
+    // Bad input found on the way (a model MuJoCo refuses, a hub that cannot start).
     std::fprintf(stderr, "coop-sim: %s\n", e.what());
+    fs::remove_all(staging, ec);
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "coop-sim: the run failed: %s\n", e.what());
     fs::remove_all(staging, ec);
     return 1;
   }

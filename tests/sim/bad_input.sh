@@ -33,6 +33,7 @@ printf '{"duration_s": 1, "stick": {"keyframes": [' >"$work/cut.json"
 expect 'not valid JSON' --routine "$work/cut.json"
 expect "--kill-hub-at needs --live" --kill-hub-at 1
 expect "unexpected argument 'extra'" extra
+expect "the hub program $work/no-hub is missing" --live --hub "$work/no-hub"
 mkdir "$work/exists"
 err=$("$sim" --out "$work/exists" --quiet 2>&1 >/dev/null); rc=$?
 if [ "$rc" -ne 2 ] || [[ "$err" != *"exists already"* ]]; then echo "FAIL: existing run folder -> $rc '$err'"; fail=1; fi
