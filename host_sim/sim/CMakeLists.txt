@@ -8,6 +8,9 @@ add_library(coop_sim STATIC
   internal_load.cpp
   routine.cpp
   virtual_hokuyo.cpp
+  live_hub.cpp
+  run_meter.cpp
+  run_csv.cpp
   experiment.cpp
   summary.cpp)
 target_include_directories(coop_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
