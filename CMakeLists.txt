@@ -53,6 +53,16 @@ if(COOP_BUILD_HOST_TOOLS)
 endif()
 
 if(COOP_BUILD_TESTS)
+  # The preset's configure found only packages of the groups its command
+  # installs (scripts/deps/presets.txt). COOP_PRESET comes from CMakePresets.json.
+  set(COOP_PRESET "" CACHE STRING "The configure preset of this build (set by CMakePresets.json)")
+  find_program(COOP_DPKG dpkg)
+  if(COOP_PRESET AND COOP_DPKG)
+    add_test(NAME deps.preset_groups
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/deps/check_preset_groups.sh ${COOP_PRESET}
+                     ${CMAKE_BINARY_DIR}/CMakeCache.txt)
+    set_tests_properties(deps.preset_groups PROPERTIES TIMEOUT 300)
+  endif()
   # No GoogleTest on bare metal: the test images of firmware/targets/cortex-m
   # register their own ctest tests there (run under qemu-system-arm).
   if(NOT COOP_BARE_METAL)

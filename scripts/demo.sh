@@ -48,7 +48,7 @@ if [ -z "${mn_z:-}" ] || [ -n "${extra:-}" ]; then
 fi
 
 if [ -z "$bin" ]; then
-  scripts/install-deps.sh host net
+  scripts/install-deps.sh --preset host   # what `cmake --preset host` needs
   cmake --preset host >/dev/null
   cmake --build --preset host --target coop-hub coop-robot coop-scip-sim coop-keygen \
     coop-team-status

@@ -1,12 +1,51 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the build needs, and only those that are missing.
-# Usage: scripts/install-deps.sh [GROUP ...]   (default: every list in scripts/deps/)
+# Usage: scripts/install-deps.sh [--preset PRESET ...] [GROUP ...]
+#        scripts/install-deps.sh --print-groups --preset PRESET ...
+#   --preset P   the groups preset P needs, from scripts/deps/presets.txt (the
+#                one table test.sh, demo.sh and every other script use)
+#   GROUP        scripts/deps/GROUP.txt itself (e.g. sim for the simulator)
+#   (nothing: every list in scripts/deps/)
 # Each scripts/deps/GROUP.txt lists Debian 12 package names, one per line;
 # "name:arch" entries (e.g. libsodium-dev:arm64) enable that dpkg architecture first.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-groups=("$@")
-if [ ${#groups[@]} -eq 0 ]; then
+
+# groups_of PRESET: the groups presets.txt lists for PRESET (exit 2 if none).
+groups_of() {
+  local line
+  line=$(awk -v p="$1" '$1 == p { $1 = ""; print; found = 1 } END { exit !found }' \
+    "$here/deps/presets.txt") || { echo "install-deps: no preset '$1' in $here/deps/presets.txt" >&2; exit 2; }
+  echo "$line"
+}
+
+groups=()
+print_only=0
+any=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --preset)
+      [ $# -ge 2 ] || { echo "install-deps: --preset needs a preset name" >&2; exit 2; }
+      line=$(groups_of "$2")
+      read -r -a more <<<"$line"
+      groups+=("${more[@]}"); any=1; shift 2 ;;
+    --print-groups) print_only=1; shift ;;
+    -h|--help) sed -n '2,/^set -euo/p' "$0" | sed -e '$d' -e 's/^# \{0,1\}//'; exit 0 ;;
+    -*) echo "install-deps: unknown option '$1'" >&2; exit 2 ;;
+    *) groups+=("$1"); any=1; shift ;;
+  esac
+done
+# One group once, in the order first asked for.
+uniq_groups=()
+for g in "${groups[@]}"; do
+  [[ " ${uniq_groups[*]} " == *" $g "* ]] || uniq_groups+=("$g")
+done
+groups=("${uniq_groups[@]}")
+if [ "$print_only" -eq 1 ]; then
+  echo "${groups[*]}"
+  exit 0
+fi
+if [ "$any" -eq 0 ]; then
   for f in "$here"/deps/*.txt; do groups+=("$(basename "$f" .txt)"); done
 fi
 

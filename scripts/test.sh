@@ -9,15 +9,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 presets=("$@")
 [ ${#presets[@]} -gt 0 ] || presets=(host host-debug cortex-m7 cortex-m4f)
-groups=(host laser net bench)
-for p in "${presets[@]}"; do
-  case "$p" in
-    host | host-debug) ;;
-    cortex-m*) groups+=(baremetal) ;;
-    *) groups+=(cross) ;;
-  esac
-done
-scripts/install-deps.sh "${groups[@]}"
+# The package groups each preset needs: scripts/deps/presets.txt.
+preset_args=()
+for p in "${presets[@]}"; do preset_args+=(--preset "$p"); done
+scripts/install-deps.sh "${preset_args[@]}"
 for p in "${presets[@]}"; do
   echo "=== preset $p ==="
   cmake --workflow --preset "$p"
