@@ -43,6 +43,11 @@ if(COOP_BUILD_TESTS)
 endif()
 
 add_subdirectory(kinematics)
+# The command-line convention of every Linux program (CLI11): not on bare metal.
+if(NOT COOP_BARE_METAL)
+  set(COOP_GIT_COMMIT "" CACHE STRING "The commit --version reports (default: git rev-parse HEAD)")
+  add_subdirectory(cli)
+endif()
 add_subdirectory(firmware)
 add_subdirectory(firmware/targets)
 if(COOP_BUILD_HUB)

@@ -20,6 +20,11 @@ if(NOT DEFINED Eigen3_DIR)
   set(Eigen3_DIR /usr/share/eigen3/cmake CACHE PATH "Eigen's CMake config (header-only)")
 endif()
 
+# CLI11 (coop::cli) is header-only too.
+if(NOT DEFINED CLI11_DIR)
+  set(CLI11_DIR /usr/share/cmake/CLI11 CACHE PATH "CLI11's CMake config (header-only)")
+endif()
+
 # pkg-config for libfoo-dev:<arch> packages (libsodium for the hub).
 set(ENV{PKG_CONFIG_LIBDIR} /usr/lib/${COOP_CROSS_TRIPLE}/pkgconfig:/usr/share/pkgconfig)
 
