@@ -48,7 +48,7 @@ endfunction()
 # nlohmann-json, Google Benchmark, MuJoCo) are left out of cross builds that
 # turn those off. A test inside an always-built folder that needs a host-only
 # library guards itself with if(NOT CMAKE_CROSSCOMPILING).
-set(coop_test_components kinematics planner wire node embedded)
+set(coop_test_components kinematics planner wire node embedded cli)
 if(COOP_BUILD_HUB)
   list(APPEND coop_test_components hub laser)
 endif()

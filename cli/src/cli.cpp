@@ -17,8 +17,11 @@ bool parseNumbers(const std::string& text, double* out, std::size_t count) {
   std::vector<double> v(count);
   const char* p = text.c_str();
   for (std::size_t i = 0; i < count; ++i) {
-    while (*p == ' ' || (i > 0 && *p == ',')) ++p;
-    if (*p == '\0') return false;
+    // Between two numbers: spaces, at most one comma, spaces.
+    while (*p == ' ') ++p;
+    if (i > 0 && *p == ',') ++p;
+    while (*p == ' ') ++p;
+    if (*p == '\0' || *p == ',') return false;
     char* end = nullptr;
     v[i] = std::strtod(p, &end);
     if (end == p || !std::isfinite(v[i])) return false;
@@ -176,6 +179,12 @@ std::optional<int> App::parse(int argc, const char* const* argv) {
   } catch (const CLI::CallForVersion& e) {
     std::cout << e.what() << std::endl;
     return 0;
+  } catch (const CLI::RequiredError& e) {
+    // CLI11 checks required options before unexpected arguments; the
+    // unexpected one is the more useful message ("--confg" for "--config").
+    for (const std::string& extra : app_->remaining(false))
+      if (extra != "--") return fail("The following argument was not expected: " + extra);
+    return fail(e.what());
   } catch (const CLI::ParseError& e) {
     return fail(e.what());
   }

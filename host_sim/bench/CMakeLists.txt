@@ -22,7 +22,7 @@ target_link_libraries(coop_bench_peers PUBLIC coop_bench_scenarios ${orocos_kdl_
                                               NLopt::nlopt_cxx coop::settings)
 
 add_executable(coop-bench coop_bench.cpp)
-target_link_libraries(coop-bench PRIVATE coop_bench_peers benchmark::benchmark
+target_link_libraries(coop-bench PRIVATE coop::cli coop_bench_peers benchmark::benchmark
                                          nlohmann_json::nlohmann_json coop::settings)
 
 add_executable(coop-icount coop_icount.cpp)

@@ -5,7 +5,7 @@
 //   NLopt on the position-level potential (LD_SLSQP, LD_LBFGS, LN_BOBYQA, LN_COBYLA).
 // Before timing, every peer's result is checked; a mismatch exits with 1.
 //
-// Own flags (the rest goes to Google Benchmark):
+// Own options (coop::cli; --benchmark_* go to Google Benchmark):
 //   --report=FILE       write the accuracy figures and latency statistics as JSON
 //   --calls=N           per-call latency (median, max) over N calls per scenario (default 200)
 //   --worst-case=N      N planner calls on random valid inputs (default 2000; >= 100000 documented)
@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "coop/cli/cli.hpp"
 #include "kdl_planner.hpp"
 #include "nlopt_peer.hpp"
 #include "potential.hpp"
@@ -381,23 +382,32 @@ bool startsWith(const char* arg, const char* prefix) {
 int main(int argc, char** argv) {
   using namespace coop::bench;
   std::string report;
-  std::size_t calls = 200;
-  std::size_t worst_calls = 2000;
+  long calls_arg = 200;
+  long worst_arg = 2000;
   bool realtime = false;
+  // Google Benchmark's own options (--benchmark_*) go to it; the rest are ours.
   std::vector<char*> rest{argv[0]};
+  std::vector<const char*> ours{argv[0]};
   for (int i = 1; i < argc; ++i) {
-    if (startsWith(argv[i], "--report=")) {
-      report = argv[i] + 9;
-    } else if (startsWith(argv[i], "--calls=")) {
-      calls = std::stoul(argv[i] + 8);
-    } else if (startsWith(argv[i], "--worst-case=")) {
-      worst_calls = std::stoul(argv[i] + 13);
-    } else if (std::strcmp(argv[i], "--realtime") == 0) {
-      realtime = true;
-    } else {
+    if (startsWith(argv[i], "--benchmark_"))
       rest.push_back(argv[i]);
-    }
+    else
+      ours.push_back(argv[i]);
   }
+  coop::cli::App app("coop-bench",
+                      "coop's planner against KDL + dynamic Eigen and NLopt, side by side\n"
+                      "(host_sim/bench/RESULTS.md). Checks every peer's result first (exit 1 on\n"
+                      "a mismatch).");
+  app.option("--report", report, "write the accuracy figures and latency statistics as JSON").file();
+  app.option("--calls", calls_arg, "per-call latency (median, max) over N calls per scenario (default 200)").range(1, 1e9);
+  app.option("--worst-case", worst_arg, "N planner calls on random valid inputs (default 2000; >= 100000 documented)")
+      .range(0, 1e9);
+  app.flag("--realtime", realtime, "mlockall + SCHED_FIFO for the latency runs, when permitted");
+  app.footer("Google Benchmark's own options (--benchmark_filter=..., --benchmark_min_time=...)\n"
+             "are passed to it.");
+  if (const auto rc = app.parse(static_cast<int>(ours.size()), ours.data())) return *rc;
+  const auto calls = static_cast<std::size_t>(calls_arg);
+  const auto worst_calls = static_cast<std::size_t>(worst_arg);
   int bench_argc = static_cast<int>(rest.size());
   benchmark::Initialize(&bench_argc, rest.data());
   if (benchmark::ReportUnrecognizedArguments(bench_argc, rest.data())) return 2;

@@ -15,6 +15,7 @@
 #include <random>
 #include <vector>
 
+#include "coop/cli/cli.hpp"
 #include "coop/planner.hpp"
 
 namespace {
@@ -277,15 +278,20 @@ void solverTable(const char* title, const std::vector<Scenario>& scenarios) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  coop::cli::App app("coop-convergence",
+                      "The planner's convergence tables (CONVERGENCE.md): the paper's law\n"
+                      "against the smooth law, the fast solver against the Euler loop, on the\n"
+                      "paper scenarios and random ones.");
   int random_count = 40;
-  unsigned seed = 1;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (std::strcmp(argv[i], "--random") == 0) random_count = std::atoi(argv[i + 1]);
-    if (std::strcmp(argv[i], "--seed") == 0) seed = unsigned(std::atoi(argv[i + 1]));
-    if (std::strcmp(argv[i], "--verbose") == 0) verbose = std::atoi(argv[i + 1]) != 0;
-  }
+  long seed = 1;
+  int verbose_level = 0;
+  app.option("--random", random_count, "number of random scenarios (default 40)").range(0, 100000);
+  app.option("--seed", seed, "their seed (default 1)").range(0, 4294967295.0);
+  app.option("--verbose", verbose_level, "1: print every robot's figures (default 0)").range(0, 1);
+  if (const auto rc = app.parse(argc, argv)) return *rc;
+  verbose = verbose_level != 0;
   const std::vector<Scenario> paper = paperScenarios();
-  const std::vector<Scenario> random = randomScenarios(random_count, seed);
+  const std::vector<Scenario> random = randomScenarios(random_count, static_cast<unsigned>(seed));
   lawTable("paper scenarios (6 obstacles x 2 robots)", paper);
   lawTable("random scenarios", random);
   solverTable("paper scenarios", paper);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "coop/cli/cli.hpp"
 #include "coop/kinematics.hpp"
 
 namespace {
@@ -16,18 +17,8 @@ namespace {
 using Model = coop::PandaModel;
 constexpr int kDof = Model::kDof;
 
-void printUsage(std::FILE* out) {
-  std::fprintf(out,
-               "usage: coop-kin [--grasp X,Y,Z] [q1 q2 q3 q4 q5 q6 q7]\n"
-               "  Joint positions in rad, as 7 arguments or one comma-separated list;\n"
-               "  default: the ready pose [0,-pi/4,0,-3pi/4,0,pi/2,pi/4].\n"
-               "  --grasp X,Y,Z  object origin in the TCP frame [m] (default 0.171109,0,0:\n"
-               "                 the middle of the paper's two-arm set-up)\n");
-}
-
 [[noreturn]] void fail(const std::string& message) {
-  std::fprintf(stderr, "coop-kin: %s\n", message.c_str());
-  std::fprintf(stderr, "run 'coop-kin --help' for usage\n");
+  std::fprintf(stderr, "coop-kin: %s (coop-kin --help lists the options)\n", message.c_str());
   std::exit(2);
 }
 
@@ -64,27 +55,25 @@ void printVector(const char* name, const coop::Vec3<double>& v) {
 int main(int argc, char** argv) {
   coop::Transform<double> ee_T_obj;
   ee_T_obj.p = coop::Vec3<double>(0.171109, 0.0, 0.0);
+  coop::cli::App app("coop-kin",
+                      "Prints the Panda's TCP pose, the points of interest and the object\n"
+                      "Jacobian for a joint vector (default: the ready pose\n"
+                      "[0,-pi/4,0,-3pi/4,0,pi/2,pi/4]).");
+  std::vector<std::string> args;
+  double grasp[3] = {0.171109, 0.0, 0.0};
+  app.positional("Q", args, "joint positions [rad]: 7 arguments or one comma-separated list");
+  app.numbers("--grasp", grasp, 3,
+              "'X,Y,Z' object origin in the TCP frame [m] (default 0.171109,0,0: the middle\n"
+              "of the paper's two-arm set-up)");
+  if (const auto rc = app.parse(argc, argv)) return *rc;
+  ee_T_obj.p = coop::Vec3<double>(grasp[0], grasp[1], grasp[2]);
   std::vector<std::string> joint_texts;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      printUsage(stdout);
-      return 0;
+  for (const auto& arg : args)
+    for (const auto& part : splitCommas(arg)) {
+      // Each value is a number before they are counted: "-- -y" names "-y".
+      (void)parseNumber(part, "joint " + std::to_string(joint_texts.size() + 1));
+      joint_texts.push_back(part);
     }
-    if (arg == "--grasp") {
-      if (i + 1 >= argc) fail("--grasp needs X,Y,Z");
-      const auto parts = splitCommas(argv[++i]);
-      if (parts.size() != 3) fail("--grasp needs exactly 3 comma-separated numbers");
-      for (int k = 0; k < 3; ++k) {
-        ee_T_obj.p(k) = parseNumber(parts[static_cast<std::size_t>(k)], "--grasp");
-      }
-      continue;
-    }
-    if (arg.size() > 1 && arg[0] == '-' && !(arg[1] >= '0' && arg[1] <= '9') && arg[1] != '.') {
-      fail("unknown option '" + arg + "'");
-    }
-    for (const auto& part : splitCommas(arg)) joint_texts.push_back(part);
-  }
 
   coop::JointVector<double, Model> q;
   if (joint_texts.empty()) {

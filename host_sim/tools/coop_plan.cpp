@@ -8,6 +8,7 @@
 #include <iostream>
 #include <string>
 
+#include "coop/cli/cli.hpp"
 #include "json_path_parser.hpp"
 #include "scenario_json.hpp"
 
@@ -16,16 +17,11 @@ namespace {
 using coop::tools::ScenarioError;
 using nlohmann::json;
 
-constexpr const char* kUsage =
-    "usage: coop-plan [SCENARIO.json]   (reads stdin when no file is given)\n"
-    "Writes {\"T_obj_d\": pose, \"robots\": [...]} to stdout; see the README.\n";
-
-json readInput(int argc, char** argv) {
-  if (argc > 2) throw ScenarioError("usage: expected at most one argument (a scenario file)");
+json readInput(const std::string& path) {
   try {
-    if (argc == 2) {
-      std::ifstream in(argv[1]);
-      if (!in) throw ScenarioError(std::string(argv[1]) + ": cannot open the file");
+    if (!path.empty()) {
+      std::ifstream in(path);
+      if (!in) throw ScenarioError(path + ": cannot open the file");
       return coop::tools::parseJsonWithPaths(in);
     }
     return coop::tools::parseJsonWithPaths(std::cin);
@@ -98,12 +94,16 @@ json run(const coop::tools::Scenario& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
+  coop::cli::App app("coop-plan",
+                      "Reads a scenario (JSON; stdin when no file is given), runs LocalOptim,\n"
+                      "the agreement and GroupOptim for every robot, and writes\n"
+                      "{\"T_obj_d\": pose, \"robots\": [...]} to stdout (README, \"coop-plan\").");
+  std::string path;
+  app.positional("SCENARIO", path, "the scenario file, e.g. host_sim/scenarios/paper_two_arms.json")
+      .file();
+  if (const auto rc = app.parse(argc, argv)) return *rc;
   try {
-    const json result = run(coop::tools::parseScenario(readInput(argc, argv)));
+    const json result = run(coop::tools::parseScenario(readInput(path)));
     std::cout << result.dump(2) << '\n';
     return 0;
   } catch (const ScenarioError& e) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "coop/cli/strict_json.hpp"
+
 namespace coop::tools {
 namespace {
 
@@ -51,8 +53,16 @@ Eigen::Matrix<double, N, N> matrix(const json& v, const std::string& field) {
   return out;
 }
 
+/// Throws naming the first key of obj (at path) that is not in known.
+void rejectUnknownKeys(const json& obj, const std::string& path,
+                       std::initializer_list<const char*> known) {
+  const std::string key = cli::unknownKey(obj, path, known);
+  if (!key.empty()) fail(key, "unknown key (a typo? README, \"coop-plan\", lists the keys)");
+}
+
 Transform<double> pose(const json& v, const std::string& field) {
   if (!v.is_object()) fail(field, "expected a pose {\"p\":[x,y,z],\"q\":[w,x,y,z]}");
+  rejectUnknownKeys(v, field, {"p", "q"});
   if (!v.contains("p")) fail(field + ".p", "missing");
   if (!v.contains("q")) fail(field + ".q", "missing");
   Transform<double> T;
@@ -74,6 +84,11 @@ const json& required(const json& obj, const char* key, const std::string& field)
 
 void parseParams(const json& p, Params<double>& out) {
   if (!p.is_object()) fail("params", "expected an object");
+  rejectUnknownKeys(p, "params",
+                    {"K_trp", "W1", "K_obs", "W_obs", "K_mpb", "W3", "q_mpb", "r_obs", "T_itr",
+                     "dt_itr", "obstacle_band", "limit_margin", "K_lim", "W_lim", "damping_sigma",
+                     "q_tolerance", "early_exit_qdot", "obstacle_law", "solver",
+                     "fast_iterations"});
   const auto has = [&](const char* k) { return p.contains(k); };
   const auto at = [&](const char* k) { return "params." + std::string(k); };
   if (has("K_trp")) out.K_trp = matrix<6>(p["K_trp"], at("K_trp"));
@@ -146,6 +161,7 @@ void parseParams(const json& p, Params<double>& out) {
 
 Scenario parseScenario(const json& doc) {
   if (!doc.is_object()) fail("scenario", "expected a JSON object");
+  rejectUnknownKeys(doc, "", {"params", "object_goal", "obstacles", "robots"});
   Scenario s;
   if (doc.contains("params")) parseParams(doc["params"], s.params);
   s.w_T_goal = pose(required(doc, "object_goal", ""), "object_goal");
@@ -157,6 +173,7 @@ Scenario parseScenario(const json& doc) {
     }
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string f = "obstacles[" + std::to_string(i) + "]";
+      rejectUnknownKeys(list[i], f, {"p", "dir"});
       const Vec3<double> p = vector<3>(required(list[i], "p", f), f + ".p");
       if (list[i].contains("dir")) {
         const Vec3<double> d = vector<3>(list[i]["dir"], f + ".dir");
@@ -173,6 +190,7 @@ Scenario parseScenario(const json& doc) {
     fail("robots", "at most " + std::to_string(kMaxRobots) + " robots");
   for (std::size_t r = 0; r < robots.size(); ++r) {
     const std::string f = "robots[" + std::to_string(r) + "]";
+    rejectUnknownKeys(robots[r], f, {"base", "ee_T_obj", "q"});
     s.robots[r].w_T_b = pose(required(robots[r], "base", f), f + ".base");
     s.robots[r].ee_T_obj = pose(required(robots[r], "ee_T_obj", f), f + ".ee_T_obj");
     s.q[r] = vector<7>(required(robots[r], "q", f), f + ".q");

@@ -21,7 +21,7 @@ add_library(coop::laser ALIAS coop_laser)
 target_include_directories(coop_laser PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(coop_laser
   PUBLIC coop::firmware Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json coop::settings)
+  PRIVATE nlohmann_json::nlohmann_json coop::cli coop::settings)
 
 # The tools' strict parsing of option values (exit status 2 on a bad one).
 add_library(coop_laser_tool_options STATIC tools/option_values.cpp)
@@ -29,10 +29,10 @@ target_include_directories(coop_laser_tool_options PUBLIC ${CMAKE_CURRENT_SOURCE
 target_link_libraries(coop_laser_tool_options PUBLIC coop::laser PRIVATE coop::settings)
 
 add_executable(coop-scip-sim tools/coop_scip_sim.cpp)
-target_link_libraries(coop-scip-sim PRIVATE coop_laser_tool_options nlohmann_json::nlohmann_json
+target_link_libraries(coop-scip-sim PRIVATE coop::cli coop_laser_tool_options nlohmann_json::nlohmann_json
                                             coop::settings)
 add_executable(coop-laser-watch tools/coop_laser_watch.cpp)
-target_link_libraries(coop-laser-watch PRIVATE coop_laser_tool_options coop::settings)
+target_link_libraries(coop-laser-watch PRIVATE coop::cli coop_laser_tool_options coop::settings)
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

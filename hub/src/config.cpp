@@ -189,6 +189,10 @@ HubConfig parseConfig(const std::string& text) {
       c.status_file = v;
     } else if (key == "status_interval_ms") {
       c.status_interval_s = static_cast<double>(parseInt(line, key, v, 10, 600000)) * 1e-3;
+    } else if (key == "join_reply_rate_hz") {
+      c.join_reply_rate_hz = parsePositive(line, key, v);
+    } else if (key == "join_reply_burst") {
+      c.join_reply_burst = static_cast<double>(parseInt(line, key, v, 1, 1000));
     } else if (key == "robot_base") {
       std::istringstream rb(v);
       std::string id_text;

@@ -20,7 +20,9 @@ HubCore::HubCore(const HubConfig& config, const wire::Authenticator& auth, std::
       auth_(&auth),
       session_(session),
       log_(std::move(log)),
-      round_log_(std::move(round_log)) {
+      round_log_(std::move(round_log)),
+      // 64 addresses: far more than a team (at most kMaxRobots) ever uses.
+      join_limiter_(config.join_reply_rate_hz, config.join_reply_burst, 64) {
   if (session_ == 0) throw HubError("hub session id must not be 0");
   if (config_.robots.size() < 2 || config_.robots.size() > kMaxRobots)
     throw HubError("robots: between 2 and " + std::to_string(kMaxRobots) + " robot ids needed");
@@ -110,6 +112,10 @@ void HubCore::onDatagram(const std::uint8_t* data, std::size_t size, const Endpo
             " (further drops of this reason only counted until the next stats line)");
     }
     if (robot != nullptr && reason == wire::DropReason::kStale && needsJoinReply(p)) {
+      if (!join_limiter_.allow(from, now_ns)) {
+        ++stats_.join_replies_limited;
+        return;
+      }
       wire::Agreement a = makeAgreement(0);
       a.entry_count = 1;
       a.entries[0] = wire::AgreementEntry{p.robot_id, 0, p.robot_session, p.cycle};
@@ -303,7 +309,8 @@ std::string HubCore::statsLine() const {
   for (const Robot& r : robots_) live += r.live ? 1 : 0;
   s << "stats rounds=" << stats_.rounds << " ok=" << stats_.rounds_ok
     << " holding=" << stats_.rounds_holding << " proposals=" << stats_.proposals
-    << " join_replies=" << stats_.join_replies << " timeouts=" << stats_.timeouts
+    << " join_replies=" << stats_.join_replies
+    << " join_replies_limited=" << stats_.join_replies_limited << " timeouts=" << stats_.timeouts
     << " live=" << live << "/" << robots_.size() << " fault=" << (faulted_ ? 1 : 0)
     << " stale_rounds=" << stats_.rounds_stale << " drops=" << stats_.drops.total();
   for (std::size_t i = 1; i < wire::kDropReasonCount; ++i) {

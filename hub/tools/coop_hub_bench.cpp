@@ -6,7 +6,6 @@
 // wait4's rusage over its whole life.
 //
 // usage: coop-hub-bench [--robots N]... [--rate HZ] [--seconds S] [--hub PATH]
-#include <getopt.h>
 #include <poll.h>
 #include <sys/stat.h>
 #include <time.h>
@@ -24,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "coop/cli/cli.hpp"
 #include "child_process.hpp"
 #include "coop/hub/hub_error.hpp"
 #include "coop/linux/key_file.hpp"
@@ -246,31 +246,15 @@ int main(int argc, char** argv) {
   double rate = 1000.0;
   double seconds = 5.0;
   std::string hub_path = defaultHubPath(argv[0]);
-  static const option kOptions[] = {
-      {"robots", required_argument, nullptr, 'n'},  {"rate", required_argument, nullptr, 'r'},
-      {"seconds", required_argument, nullptr, 's'}, {"hub", required_argument, nullptr, 'H'},
-      {"help", no_argument, nullptr, 'h'},          {nullptr, 0, nullptr, 0}};
-  int c = 0;
-  while ((c = getopt_long(argc, argv, "n:r:s:H:h", kOptions, nullptr)) != -1) {
-    switch (c) {
-      case 'n':
-        robot_counts.push_back(std::atoi(optarg));
-        break;
-      case 'r':
-        rate = std::atof(optarg);
-        break;
-      case 's':
-        seconds = std::atof(optarg);
-        break;
-      case 'H':
-        hub_path = optarg;
-        break;
-      default:
-        std::fputs("usage: coop-hub-bench [--robots N]... [--rate HZ] [--seconds S] [--hub PATH]\n",
-                   c == 'h' ? stdout : stderr);
-        return c == 'h' ? 0 : 2;
-    }
-  }
+  coop::cli::App app("coop-hub-bench",
+                      "Round latency and CPU of coop-hub on loopback: spawns the hub and\n"
+                      "simulated robots, one run per --robots value (default 2 and 8).");
+  app.option("--robots", robot_counts, "team size, 2..8 (repeat for several runs)")
+      .range(2, static_cast<double>(coop::kMaxRobots));
+  app.option("--rate", rate, "rounds per second (default 1000)").range(1, 100000);
+  app.option("--seconds", seconds, "length of each run [s] (default 5)").range(0.01, 86400);
+  app.option("--hub", hub_path, "the coop-hub binary (default: next to this program)").file();
+  if (const auto rc = app.parse(argc, argv)) return *rc;
   if (robot_counts.empty()) robot_counts = {2, 8};
   bool ok = true;
   std::printf("%-7s %-8s %-7s %-5s %-11s %-11s %-11s %-10s %-10s %-10s\n", "robots", "rate_hz",

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include "coop/cli/cli.hpp"
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -59,20 +60,18 @@ bool flag(const json& j, const char* key) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  coop::cli::App app("coop-team-status",
+                      "Prints the team's state once, from coop-hub's status file (status_file)\n"
+                      "and the robots' (coop-robot --status).");
   std::string label;
-  int first = 1;
-  if (argc > 2 && std::strcmp(argv[1], "--label") == 0) {
-    label = argv[2];
-    first = 3;
-  }
-  if (argc <= first) {
-    std::fputs("usage: coop-team-status [--label TEXT] HUB_JSON [ROBOT_JSON ...]\n", stderr);
-    return 2;
-  }
+  std::vector<std::string> files;
+  app.option("--label", label, "printed in brackets before the first line (e.g. the time)");
+  app.positional("FILES", files, "HUB_JSON [ROBOT_JSON ...]").required().file();
+  if (const auto rc = app.parse(argc, argv)) return *rc;
   const std::string pad(label.empty() ? 0 : label.size() + 3, ' ');
   const std::string head = label.empty() ? "" : "[" + label + "] ";
   json hub;
-  if (!load(argv[first], hub)) {
+  if (!load(files[0], hub)) {
     std::printf("%swaiting for the hub\n", head.c_str());
     return 0;
   }
@@ -116,16 +115,16 @@ int main(int argc, char** argv) {
 
   // Each robot's own view.
   std::string robots;
-  for (int i = first + 1; i < argc; ++i) {
+  for (std::size_t i = 1; i < files.size(); ++i) {
     json r;
-    if (!load(argv[i], r)) {
-      robots += "  (" + std::string(argv[i]) + ": not yet)";
+    if (!load(files[i], r)) {
+      robots += "  (" + files[i] + ": not yet)";
       continue;
     }
     robots += "  robot " + std::to_string(r.value("id", 0)) + " " + text(r, "state") + " (" +
               text(r, "mode") + ", cycle " + std::to_string(r.value("cycle", 0ULL)) + ", " +
               fixed(r.value("cycle_ms", 0.0), 2) + " ms)";
   }
-  if (argc > first + 1) std::printf("%srobots:%s\n", pad.c_str(), robots.c_str());
+  if (files.size() > 1) std::printf("%srobots:%s\n", pad.c_str(), robots.c_str());
   return 0;
 }

@@ -218,6 +218,68 @@ TEST_F(HubCoreTest, ProposalsOfAnEarlierHubSessionAreNotApplied) {
   EXPECT_EQ(second.stats().join_replies, 1u);
 }
 
+TEST_F(HubCoreTest, ReplayedProposalsFromOneSourceAreNotAmplified) {
+  // A proposal captured in the hub's earlier session, replayed 1000 times in
+  // one second with a forged source (the victim): every copy has a valid tag
+  // and asks for a join reply (344 bytes for 94).
+  HubCore first(config, auth, kSession);
+  join(first, 0);
+  const auto captured = r2.propose(auth, poseAt(9, 0));
+  HubCore hub(config, auth, kSession + 1);  // the hub restarted
+  const Endpoint victim{0x0A000001u, 5000};
+  std::size_t bytes_in = 0;
+  std::size_t bytes_out = 0;
+  std::size_t replies = 0;
+  constexpr int kCopies = 1000;
+  for (int i = 0; i < kCopies; ++i) {
+    std::vector<Outgoing> out;
+    hub.onDatagram(captured.data(), captured.size(), victim, i * kMs, out);
+    bytes_in += captured.size();
+    for (const Outgoing& o : out) {
+      EXPECT_EQ(o.to, victim);
+      bytes_out += o.bytes.size();
+      ++replies;
+    }
+  }
+  // At most the burst at once and the rate after it, over the 0.999 s.
+  const double allowed = config.join_reply_burst + config.join_reply_rate_hz * 0.999;
+  EXPECT_GE(replies, 1u);
+  EXPECT_LE(static_cast<double>(replies), allowed);
+  EXPECT_LE(bytes_out, bytes_in / 10) << "the hub amplified the forged traffic";
+  EXPECT_EQ(hub.stats().join_replies, replies);
+  EXPECT_EQ(hub.stats().join_replies_limited, kCopies - replies);
+  EXPECT_EQ(hub.stats().proposals, 0u);
+
+  // The genuine robots, from their own addresses, still join at once (their
+  // first proposal to the new session gets its join reply) and the team
+  // agrees in the next cycle.
+  for (FakeRobot* r : {&r2, &r3}) {
+    std::vector<Outgoing> out;
+    const auto b = r->propose(auth, poseAt(0, 0));
+    hub.onDatagram(b.data(), b.size(), r->address, kCopies * kMs, out);
+    ASSERT_EQ(r->receive(auth, out).size(), 1u);
+    ASSERT_EQ(r->hub_session, kSession + 1);
+  }
+  const auto got = cycle(hub, (kCopies + 10) * kMs, poseAt(0, 0), poseAt(0, 0));
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_NE(got[0].flags & wire::agreement_flags::kOk, 0);
+}
+
+TEST(ReplyLimiter, BurstThenRatePerSourceAndABoundedTable) {
+  ReplyLimiter limiter(2.0, 3.0, 2);  // 3 at once, then 2 per second; 2 sources
+  const Endpoint a{1, 1}, b{2, 2}, c{3, 3};
+  int granted = 0;
+  for (int i = 0; i < 10; ++i) granted += limiter.allow(a, 0) ? 1 : 0;
+  EXPECT_EQ(granted, 3);
+  EXPECT_FALSE(limiter.allow(a, 400 * kMs));  // 0.8 tokens
+  EXPECT_TRUE(limiter.allow(a, 500 * kMs));   // 1 token after 0.5 s
+  EXPECT_TRUE(limiter.allow(b, 500 * kMs));   // its own bucket
+  // The table is full (a, b) and neither has refilled: c gets nothing...
+  EXPECT_FALSE(limiter.allow(c, 600 * kMs));
+  // ...until a's bucket is full again (1.5 s of silence after 0.5 s).
+  EXPECT_TRUE(limiter.allow(c, 2100 * kMs));
+}
+
 TEST_F(HubCoreTest, ForgedAndUnknownDatagramsAreCountedByReason) {
   HubCore hub(config, auth, kSession);
   linux_target::SodiumAuthenticator wrong(keyOf(9));

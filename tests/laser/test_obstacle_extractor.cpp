@@ -339,5 +339,22 @@ TEST(Scene, ParsesAJsonScene) {
   EXPECT_THROW(Scene::fromJson("not json"), LaserError);
 }
 
+TEST(Scene, AnUnknownKeyIsAnErrorNamingItsPath) {
+  // "radius" misspelt: the stick would silently get the default radius.
+  try {
+    (void)Scene::fromJson(R"({"sticks": [{"at": [0.5, 0, 0.8], "raduis": 0.02}]})");
+    FAIL() << "no error";
+  } catch (const LaserError& e) {
+    EXPECT_NE(std::string(e.what()).find("sticks[0].raduis: unknown key"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(Scene::fromJson(R"({"nosie_m": 0.01})"), LaserError);
+  EXPECT_THROW(Scene::fromJson(R"({"mount": {"origin": [0, 0, 1], "forward": [1, 0, 0],
+                                             "normal": [0, 1, 0], "up": [0, 0, 1]}})"),
+               LaserError);
+  // The free-text keys are free.
+  EXPECT_NO_THROW(Scene::fromJson(R"({"name": "a stick", "description": "sweeps past"})"));
+}
+
 }  // namespace
 }  // namespace coop::laser

@@ -98,6 +98,15 @@ struct BadCase {
   const char* field;  // must appear in the one-line error
 };
 
+TEST(CoopPlan, TheFreeTextKeysNameAndDescriptionAreAllowedAnywhere) {
+  json doc = json::parse(paperScenario());
+  doc["name"] = "x";
+  doc["params"]["description"] = "the smooth law";
+  doc["robots"][0]["name"] = "left arm";
+  const ProcessResult r = runProcess(COOP_PLAN_BIN, doc.dump());
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
 TEST(CoopPlan, BadInputGetsAOneLineErrorNamingTheFieldAndExitCode2) {
   const std::vector<BadCase> cases = {
       {"missing goal", [](json& j) { j.erase("object_goal"); }, "object_goal"},
@@ -141,6 +150,17 @@ TEST(CoopPlan, BadInputGetsAOneLineErrorNamingTheFieldAndExitCode2) {
        "obstacles[0].dir"},
       {"pose without p", [](json& j) { j["robots"][1]["ee_T_obj"].erase("p"); },
        "robots[1].ee_T_obj.p"},
+      // Strict keys: a typo is an error naming the key and its path, never
+      // a silent default (the run would use the paper's law).
+      {"misspelt param", [](json& j) { j["params"]["obstacle_lwa"] = "smooth"; },
+       "params.obstacle_lwa: unknown key"},
+      {"unknown top-level key", [](json& j) { j["obstacle"] = json::array(); },
+       "obstacle: unknown key"},
+      {"unknown robot key", [](json& j) { j["robots"][1]["qq"] = 1; }, "robots[1].qq: unknown key"},
+      {"unknown pose key", [](json& j) { j["object_goal"]["R"] = 1; },
+       "object_goal.R: unknown key"},
+      {"unknown obstacle key", [](json& j) { j["obstacles"][0]["radius"] = 0.1; },
+       "obstacles[0].radius: unknown key"},
   };
   for (const BadCase& c : cases) {
     json doc = json::parse(paperScenario());

@@ -13,5 +13,5 @@ target_link_libraries(coop_linux PUBLIC coop::planner PkgConfig::SODIUM PRIVATE 
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/coop_robot.cpp)
   add_executable(coop-robot coop_robot.cpp)
-  target_link_libraries(coop-robot PRIVATE coop::linux coop::settings)
+  target_link_libraries(coop-robot PRIVATE coop::linux coop::cli coop::settings)
 endif()

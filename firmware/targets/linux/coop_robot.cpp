@@ -3,8 +3,6 @@
 // the loopback integration tests; the MuJoCo simulator drives the same node.
 //
 // usage: coop-robot --hub HOST:PORT --id N --key FILE [options]   (see --help)
-#include <getopt.h>
-
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -12,8 +10,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <optional>
 #include <string>
 
+#include "coop/cli/cli.hpp"
 #include "coop/kinematics/forward_kinematics.hpp"
 #include "coop/kinematics/jacobian.hpp"
 #include "coop/kinematics/points_of_interest.hpp"
@@ -50,148 +50,61 @@ struct Options {
   double q0[7] = {0.0, -0.785398163, 0.0, -2.35619449, 0.0, 1.57079633, 0.785398163};
 };
 
-void usage(std::FILE* f) {
-  std::fputs(
-      "usage: coop-robot --hub HOST:PORT --id N --key FILE [options]\n"
-      "  --cycles N          stop after N cycles (default: run until SIGINT/SIGTERM)\n"
-      "  --period-ms P       cycle period [ms] (default 10)\n"
-      "  --deadline-ms D     wait for the cycle's agreement at most D ms (default 5)\n"
-      "  --hold-ms H         report holding after H ms without agreement (default 50)\n"
-      "  --team 'N I'        the paper's set-up for N robots (2: Section 5.1; more: on a\n"
-      "                      circle), this robot at index I (0-based): sets base and grasp\n"
-      "  --base 'X Y Z YAW'  robot base in the world [m, rad] (default 0 0 0 0)\n"
-      "  --grasp 'X Y Z'     object origin in the TCP frame [m] (default 0 0 0)\n"
-      "  --goal-offset 'X Y Z'  goal = initial object pose moved by this [m]\n"
-      "  --q0 'Q1 ... Q7'    initial joints [rad] (default: the ready pose)\n"
-      "  --planner NAME      " COOP_ROBOT_PLANNER_HELP
-      "\n"
-      "  --horizon-s T       planning horizon T_itr [s] (default: the paper's 5)\n"
-      "  --log FILE          one CSV line per cycle (see coop_robot.cpp)\n"
-      "  --status FILE       JSON snapshot (state, mode, poses, cycle time), rewritten\n"
-      "                      every --status-ms (default 100) via a rename\n",
-      f);
-}
-
-bool parseNumbers(const char* text, double* out, int n) {
-  char* end = nullptr;
-  const char* p = text;
-  for (int i = 0; i < n; ++i) {
-    out[i] = std::strtod(p, &end);
-    if (end == p || !std::isfinite(out[i])) return false;
-    p = end;
+/// Parses the command line into o. Returns the exit status when the program
+/// should stop (0 after --help/--version, 2 on misuse), nothing otherwise.
+std::optional<int> parseArgs(int argc, char** argv, Options& o) {
+  coop::cli::App app("coop-robot",
+                      "One robot node of a coop team over UDP, against a kinematic stand-in\n"
+                      "of the arm (each cycle's joint reference becomes the next measured q).");
+  std::string hub;
+  double team[2] = {0, 0};
+  app.option("--hub", hub, "the hub's HOST:PORT").required().check([](const std::string& v) {
+    const auto colon = v.rfind(':');
+    if (colon == std::string::npos || colon == 0) return std::string("expected HOST:PORT");
+    char* end = nullptr;
+    const long port = std::strtol(v.c_str() + colon + 1, &end, 10);
+    if (*end != '\0' || end == v.c_str() + colon + 1 || port < 1 || port > 65535)
+      return std::string("'") + v.substr(colon + 1) + "' is not a port (1..65535)";
+    return std::string();
+  });
+  app.option("--id", o.id, "this robot's id (1..255)").required().range(1, 255);
+  app.option("--key", o.key_file, "the pre-shared key file (coop-keygen)").required().file();
+  app.option("--cycles", o.cycles, "stop after N cycles (default: run until SIGINT/SIGTERM)")
+      .range(0, 1e15);
+  app.option("--period-ms", o.period_ms, "cycle period [ms] (default 10)").range(0.1, 10000);
+  app.option("--deadline-ms", o.deadline_ms,
+             "wait for the cycle's agreement at most D ms (default 5)")
+      .range(0.01, 10000);
+  app.option("--hold-ms", o.hold_ms, "report holding after H ms without agreement (default 50)")
+      .range(0.01, 100000);
+  app.numbers("--team", team, 2,
+              "'N I': the paper's set-up for N robots (2: Section 5.1; more: on a circle),\n"
+              "this robot at index I (0-based): sets base and grasp");
+  app.numbers("--base", o.base, 4, "'X Y Z YAW' robot base in the world [m, rad] (default 0 0 0 0)");
+  app.numbers("--grasp", o.grasp, 3, "'X Y Z' object origin in the TCP frame [m] (default 0 0 0)");
+  app.numbers("--goal-offset", o.goal_offset, 3, "'X Y Z' goal = initial object pose moved by this [m]");
+  app.numbers("--q0", o.q0, 7, "'Q1 ... Q7' initial joints [rad] (default: the ready pose)");
+  app.option("--planner", o.planner, COOP_ROBOT_PLANNER_HELP).choices({"coop", "hold"});
+  app.option("--horizon-s", o.horizon_s, "planning horizon T_itr [s] (default: the paper's 5)")
+      .range(1e-3, 1000);
+  app.option("--log", o.log_file, "one CSV line per cycle (see coop_robot.cpp)").file();
+  app.option("--status", o.status_file,
+             "JSON snapshot (state, mode, poses, cycle time), rewritten every --status-ms via a "
+             "rename")
+      .file();
+  app.option("--status-ms", o.status_ms, "period of --status [ms] (default 100)").range(1, 1e6);
+  if (const auto rc = app.parse(argc, argv)) return rc;
+  const auto colon = hub.rfind(':');
+  o.hub_host = hub.substr(0, colon);
+  o.hub_port = static_cast<std::uint16_t>(std::strtol(hub.c_str() + colon + 1, nullptr, 10));
+  if (app.given("--team")) {
+    if (!(team[0] >= 2 && team[0] <= 8 && team[0] == std::floor(team[0]) && team[1] >= 0 &&
+          team[1] < team[0] && team[1] == std::floor(team[1])))
+      return app.fail("--team: expected 'N I' with N in 2..8 and I in 0..N-1");
+    o.team_count = static_cast<int>(team[0]);
+    o.team_index = static_cast<int>(team[1]);
   }
-  while (*p == ' ') ++p;
-  return *p == '\0';
-}
-
-bool parseArgs(int argc, char** argv, Options& o) {
-  enum {
-    kCycles = 1000,
-    kPeriod,
-    kDeadline,
-    kHold,
-    kBase,
-    kGrasp,
-    kGoal,
-    kQ0,
-    kPlanner,
-    kLog,
-    kTeam,
-    kHorizon,
-    kStatus,
-    kStatusMs
-  };
-  static const option kOptions[] = {{"hub", required_argument, nullptr, 'H'},
-                                    {"id", required_argument, nullptr, 'i'},
-                                    {"key", required_argument, nullptr, 'k'},
-                                    {"cycles", required_argument, nullptr, kCycles},
-                                    {"period-ms", required_argument, nullptr, kPeriod},
-                                    {"deadline-ms", required_argument, nullptr, kDeadline},
-                                    {"hold-ms", required_argument, nullptr, kHold},
-                                    {"base", required_argument, nullptr, kBase},
-                                    {"grasp", required_argument, nullptr, kGrasp},
-                                    {"goal-offset", required_argument, nullptr, kGoal},
-                                    {"q0", required_argument, nullptr, kQ0},
-                                    {"team", required_argument, nullptr, kTeam},
-                                    {"horizon-s", required_argument, nullptr, kHorizon},
-                                    {"planner", required_argument, nullptr, kPlanner},
-                                    {"log", required_argument, nullptr, kLog},
-                                    {"status", required_argument, nullptr, kStatus},
-                                    {"status-ms", required_argument, nullptr, kStatusMs},
-                                    {"help", no_argument, nullptr, 'h'},
-                                    {nullptr, 0, nullptr, 0}};
-  int c = 0;
-  bool ok = true;
-  while ((c = getopt_long(argc, argv, "H:i:k:h", kOptions, nullptr)) != -1) {
-    switch (c) {
-      case 'H': {
-        const char* colon = std::strrchr(optarg, ':');
-        if (colon == nullptr) return false;
-        o.hub_host.assign(optarg, static_cast<std::size_t>(colon - optarg));
-        o.hub_port = static_cast<std::uint16_t>(std::atoi(colon + 1));
-        break;
-      }
-      case 'i':
-        o.id = std::atoi(optarg);
-        break;
-      case 'k':
-        o.key_file = optarg;
-        break;
-      case kCycles:
-        o.cycles = std::atol(optarg);
-        break;
-      case kPeriod:
-        ok = parseNumbers(optarg, &o.period_ms, 1) && ok;
-        break;
-      case kDeadline:
-        ok = parseNumbers(optarg, &o.deadline_ms, 1) && ok;
-        break;
-      case kHold:
-        ok = parseNumbers(optarg, &o.hold_ms, 1) && ok;
-        break;
-      case kBase:
-        ok = parseNumbers(optarg, o.base, 4) && ok;
-        break;
-      case kGrasp:
-        ok = parseNumbers(optarg, o.grasp, 3) && ok;
-        break;
-      case kGoal:
-        ok = parseNumbers(optarg, o.goal_offset, 3) && ok;
-        break;
-      case kQ0:
-        ok = parseNumbers(optarg, o.q0, 7) && ok;
-        break;
-      case kPlanner:
-        o.planner = optarg;
-        break;
-      case kHorizon:
-        ok = parseNumbers(optarg, &o.horizon_s, 1) && o.horizon_s > 0 && ok;
-        break;
-      case kTeam: {
-        double t[2] = {0, 0};
-        ok = parseNumbers(optarg, t, 2) && t[0] >= 2 && t[0] <= 8 && t[1] >= 0 && t[1] < t[0] && ok;
-        o.team_count = static_cast<int>(t[0]);
-        o.team_index = static_cast<int>(t[1]);
-        break;
-      }
-      case kLog:
-        o.log_file = optarg;
-        break;
-      case kStatus:
-        o.status_file = optarg;
-        break;
-      case kStatusMs:
-        ok = parseNumbers(optarg, &o.status_ms, 1) && o.status_ms > 0 && ok;
-        break;
-      case 'h':
-        usage(stdout);
-        std::exit(0);
-      default:
-        return false;
-    }
-  }
-  return ok && optind == argc && o.hub_port != 0 && o.id >= 1 && o.id <= 255 &&
-         !o.key_file.empty() && o.period_ms > 0 && o.deadline_ms > 0 && o.hold_ms > 0;
+  return std::nullopt;
 }
 
 [[maybe_unused]] void printPose(std::FILE* f, const coop::wire::WirePose& w) {
@@ -361,10 +274,7 @@ int runRobot(const Options& o, Planner& planner,
 
 int main(int argc, char** argv) {
   Options o;
-  if (!parseArgs(argc, argv, o)) {
-    usage(stderr);
-    return 2;
-  }
+  if (const auto rc = parseArgs(argc, argv, o)) return *rc;
   coop::linux_target::Key key{};
   const auto kerr = coop::linux_target::loadKeyFile(o.key_file.c_str(), key);
   if (kerr != coop::linux_target::KeyFileError::kOk) {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "coop/cli/strict_json.hpp"
 #include "coop/laser/error.hpp"
 
 namespace coop::laser {
@@ -94,6 +95,14 @@ Scene Scene::fromJson(const std::string& text) {
   try {
     const nlohmann::json j = nlohmann::json::parse(text);
     if (!j.is_object()) throw LaserError("scene: top level must be an object");
+    // A misspelt key is an error, not a silent default (coop::cli::unknownKey).
+    const auto strict = [](const nlohmann::json& o, const std::string& path,
+                           std::initializer_list<const char*> known) {
+      const std::string key = coop::cli::unknownKey(o, path, known);
+      if (!key.empty()) throw LaserError("scene: " + key + ": unknown key");
+    };
+    strict(j, "", {"mount", "robot_radius", "noise_m", "seed", "sticks", "walls", "robots"});
+    if (j.contains("mount")) strict(j.at("mount"), "mount", {"origin", "forward", "normal"});
     if (j.contains("mount")) {
       const auto& m = j.at("mount");
       s.mount =
@@ -104,7 +113,10 @@ Scene Scene::fromJson(const std::string& text) {
     s.seed = j.value("seed", s.seed);
     if (j.contains("sticks")) {
       s.sticks.clear();
+      std::size_t index = 0;
       for (const auto& js : j.at("sticks")) {
+        strict(js, "sticks[" + std::to_string(index++) + "]",
+               {"at", "from", "to", "radius", "period_s", "phase_s", "appear_s", "vanish_s"});
         Stick st;
         st.from = vec3(js.contains("at") ? js.at("at") : js.at("from"));
         st.to = js.contains("to") ? vec3(js.at("to")) : st.from;

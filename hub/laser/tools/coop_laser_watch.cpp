@@ -2,12 +2,11 @@
 // the scan -> obstacle extraction and prints the tracked obstacles once a
 // second. The quickest check of a real sensor's connection and mount pose.
 // See hub/laser/README.md.
-#include <getopt.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
+#include "coop/cli/cli.hpp"
 #include "coop/laser/error.hpp"
 #include "coop/laser/laser_client.hpp"
 #include "coop/laser/obstacle_extractor.hpp"
@@ -19,20 +18,6 @@ using coop::laser::LaserError;
 using coop::laser::OptionError;
 using coop::laser::Vec3d;
 
-void usage(std::FILE* out) {
-  std::fprintf(out,
-               "usage: coop-laser-watch [--sensor ENDPOINT] [options]\n"
-               "  --sensor ENDPOINT     tcp:HOST[:PORT] (default tcp:192.168.0.10:10940) or\n"
-               "                        serial:DEVICE[:BAUD] (e.g. serial:/dev/ttyACM0)\n"
-               "  --mount-origin X,Y,Z  scanner position in the world [m] (default 0.478,0,1.2)\n"
-               "  --mount-forward X,Y,Z world direction of the front beam (default 0,0,-1)\n"
-               "  --mount-normal X,Y,Z  scan-plane normal (default 0,1,0)\n"
-               "  --roi X0,Y0,Z0,X1,Y1,Z1  region of interest box [m] (default: everything)\n"
-               "  --background N        scans learned as background (default 20; 0 = none)\n"
-               "  --paper-robots        self-filter the paper's two robots in the ready pose\n"
-               "  --duration S          stop after S seconds (default 10; 0 = forever)\n");
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -43,60 +28,40 @@ int main(int argc, char** argv) {
   ExtractorConfig config;
   bool paper_robots = false;
   double duration = 10.0;
-  static const option longopts[] = {{"sensor", required_argument, nullptr, 's'},
-                                    {"mount-origin", required_argument, nullptr, 'o'},
-                                    {"mount-forward", required_argument, nullptr, 'f'},
-                                    {"mount-normal", required_argument, nullptr, 'n'},
-                                    {"roi", required_argument, nullptr, 'r'},
-                                    {"background", required_argument, nullptr, 'b'},
-                                    {"paper-robots", no_argument, nullptr, 'p'},
-                                    {"duration", required_argument, nullptr, 'd'},
-                                    {"help", no_argument, nullptr, 'h'},
-                                    {nullptr, 0, nullptr, 0}};
+  coop::cli::App app("coop-laser-watch",
+                      "Connects to a SCIP 2.0 sensor (or coop-scip-sim), runs the scan ->\n"
+                      "obstacle extraction and prints the tracked obstacles once a second\n"
+                      "(hub/laser/README.md).");
+  // Values as text, converted below by the laser tools' strict parsers.
+  std::string origin_text, forward_text, normal_text, roi_text, background_text, duration_text;
+  app.option("--sensor", endpoint,
+             "tcp:HOST[:PORT] (default tcp:192.168.0.10:10940) or serial:DEVICE[:BAUD]\n"
+             "(e.g. serial:/dev/ttyACM0)");
+  app.option("--mount-origin", origin_text,
+             "X,Y,Z scanner position in the world [m] (default 0.478,0,1.2)");
+  app.option("--mount-forward", forward_text,
+             "X,Y,Z world direction of the front beam (default 0,0,-1)");
+  app.option("--mount-normal", normal_text, "X,Y,Z scan-plane normal (default 0,1,0)");
+  app.option("--roi", roi_text, "X0,Y0,Z0,X1,Y1,Z1 region of interest box [m] (default: all)");
+  app.option("--background", background_text,
+             "scans learned as background (default 20; 0 = none)");
+  app.flag("--paper-robots", paper_robots, "self-filter the paper's two robots in the ready pose");
+  app.option("--duration", duration_text, "stop after S seconds (default 10; 0 = forever)");
+  if (const auto rc = app.parse(argc, argv)) return *rc;
   try {
-    int opt;
-    while ((opt = getopt_long(argc, argv, "", longopts, nullptr)) != -1) {
-      switch (opt) {
-        case 's':
-          endpoint = optarg;
-          break;
-        case 'o':
-          origin = parseVector(optarg, "--mount-origin");
-          break;
-        case 'f':
-          forward = parseVector(optarg, "--mount-forward");
-          break;
-        case 'n':
-          normal = parseVector(optarg, "--mount-normal");
-          break;
-        case 'r': {
-          const auto v = parseNumberList(optarg, "--roi", 6);
-          config.roi_min = Vec3d(v[0], v[1], v[2]);
-          config.roi_max = Vec3d(v[3], v[4], v[5]);
-          break;
-        }
-        case 'b':
-          config.background_scans =
-              static_cast<int>(parseInteger(optarg, "--background", 0, 1000000));
-          break;
-        case 'p':
-          paper_robots = true;
-          break;
-        case 'd':
-          duration = parseNumber(optarg, "--duration", 0.0, 1e9);
-          break;
-        case 'h':
-          usage(stdout);
-          return 0;
-        default:
-          usage(stderr);
-          return 2;
-      }
+    if (!origin_text.empty()) origin = parseVector(origin_text.c_str(), "--mount-origin");
+    if (!forward_text.empty()) forward = parseVector(forward_text.c_str(), "--mount-forward");
+    if (!normal_text.empty()) normal = parseVector(normal_text.c_str(), "--mount-normal");
+    if (!roi_text.empty()) {
+      const auto v = parseNumberList(roi_text.c_str(), "--roi", 6);
+      config.roi_min = Vec3d(v[0], v[1], v[2]);
+      config.roi_max = Vec3d(v[3], v[4], v[5]);
     }
-    if (optind != argc) {
-      usage(stderr);
-      return 2;
-    }
+    if (!background_text.empty())
+      config.background_scans =
+          static_cast<int>(parseInteger(background_text.c_str(), "--background", 0, 1000000));
+    if (!duration_text.empty())
+      duration = parseNumber(duration_text.c_str(), "--duration", 0.0, 1e9);
     config.mount = ScanMount::fromAxes(origin, forward, normal);
     ObstacleExtractor extractor(config);
     if (paper_robots) extractor.setRobotBodies(Scene::paperRobots());

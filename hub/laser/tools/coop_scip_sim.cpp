@@ -2,7 +2,6 @@
 // pseudo-terminal, serving a scene of sticks, walls and the robots' bodies.
 // See hub/laser/README.md.
 #include <fcntl.h>
-#include <getopt.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -16,6 +15,7 @@
 #include <string>
 #include <thread>
 
+#include "coop/cli/cli.hpp"
 #include "coop/laser/error.hpp"
 #include "coop/laser/scip_simulator.hpp"
 #include "option_values.hpp"
@@ -24,27 +24,6 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 void onSignal(int) { g_stop = true; }
-
-void usage(std::FILE* out) {
-  std::fprintf(out,
-               "usage: coop-scip-sim [--listen HOST:PORT | --pty] [--scene FILE] [options]\n"
-               "  --listen HOST:PORT        TCP endpoint (default 127.0.0.1:10940; port 0 = any)\n"
-               "  --pty                     serve on a new pseudo-terminal (serial) instead; its\n"
-               "                            path is printed\n"
-               "  --scene FILE              JSON scene (default: the paper's set-up)\n"
-               "  --period-ms MS            scan period (default 25)\n"
-               "  --noise M                 range noise standard deviation [m]\n"
-               "  --duration S              stop after S seconds (default: run until killed)\n"
-               "  --bad-checksum-every N    corrupt a data line's checksum in every Nth scan\n"
-               "  --truncate-every N        cut every Nth scan frame short\n"
-               "  --error-status-every N    send every Nth scan as an error status ('50')\n"
-               "  --disconnect-every N      drop the client after every N scans\n"
-               "  --down-ms MS              after such a drop, refuse clients for MS\n"
-               "  --robots-from FILE        move the scene's robots as coop-hub's status_file\n"
-               "                            says (their reported POIs and bases), re-read\n"
-               "                            every 20 ms\n"
-               "  --verbose                 log commands to stderr\n");
-}
 
 /// Follows the robots of a coop-hub status file: robot i of the scene becomes
 /// the chain base, elbow, wrist, gripper, object of the i-th robot listed
@@ -97,77 +76,47 @@ int main(int argc, char** argv) {
   double duration = 0.0;
   double noise = -1.0;
   SimOptions options;
-  static const option longopts[] = {{"listen", required_argument, nullptr, 'l'},
-                                    {"pty", no_argument, nullptr, 'p'},
-                                    {"scene", required_argument, nullptr, 's'},
-                                    {"period-ms", required_argument, nullptr, 'P'},
-                                    {"noise", required_argument, nullptr, 'n'},
-                                    {"duration", required_argument, nullptr, 'd'},
-                                    {"bad-checksum-every", required_argument, nullptr, 'c'},
-                                    {"truncate-every", required_argument, nullptr, 't'},
-                                    {"error-status-every", required_argument, nullptr, 'e'},
-                                    {"disconnect-every", required_argument, nullptr, 'x'},
-                                    {"down-ms", required_argument, nullptr, 'D'},
-                                    {"robots-from", required_argument, nullptr, 'R'},
-                                    {"verbose", no_argument, nullptr, 'v'},
-                                    {"help", no_argument, nullptr, 'h'},
-                                    {nullptr, 0, nullptr, 0}};
+  coop::cli::App app("coop-scip-sim",
+                      "A SCIP 2.0 sensor (UTM-30LX) emulator over TCP or a pseudo-terminal,\n"
+                      "serving a scene of sticks, walls and the robots' bodies\n"
+                      "(hub/laser/README.md).");
+  // Values as text, converted below by the laser tools' strict parsers
+  // (option_values.hpp), which name the option in their messages.
+  std::string period_ms, noise_text, duration_text, down_ms;
+  std::string fault_text[4];
+  const char* const kFaults[4] = {"--bad-checksum-every", "--truncate-every",
+                                  "--error-status-every", "--disconnect-every"};
+  app.option("--listen", listen, "TCP endpoint HOST:PORT (default 127.0.0.1:10940; port 0 = any)");
+  app.flag("--pty", pty, "serve on a new pseudo-terminal (serial) instead; its path is printed");
+  app.option("--scene", scene_file, "JSON scene (default: the paper's set-up)").file();
+  app.option("--period-ms", period_ms, "scan period [ms] (default 25)");
+  app.option("--noise", noise_text, "range noise standard deviation [m]");
+  app.option("--duration", duration_text, "stop after S seconds (default: run until killed)");
+  app.option(kFaults[0], fault_text[0], "corrupt a data line's checksum in every Nth scan");
+  app.option(kFaults[1], fault_text[1], "cut every Nth scan frame short");
+  app.option(kFaults[2], fault_text[2], "send every Nth scan as an error status ('50')");
+  app.option(kFaults[3], fault_text[3], "drop the client after every N scans");
+  app.option("--down-ms", down_ms, "after such a drop, refuse clients for MS");
+  app.option("--robots-from", robots_from,
+             "move the scene's robots as coop-hub's status_file says (their reported POIs\n"
+             "and bases), re-read every 20 ms")
+      .file();
+  app.flag("--verbose", options.verbose, "log commands to stderr");
+  if (const auto rc = app.parse(argc, argv)) return *rc;
   try {
-    int opt;
-    while ((opt = getopt_long(argc, argv, "", longopts, nullptr)) != -1) {
-      switch (opt) {
-        case 'l':
-          listen = optarg;
-          break;
-        case 'p':
-          pty = true;
-          break;
-        case 's':
-          scene_file = optarg;
-          break;
-        case 'P':
-          options.scan_period_s =
-              static_cast<double>(parseInteger(optarg, "--period-ms", 1, 60000)) / 1000.0;
-          break;
-        case 'n':
-          noise = parseNumber(optarg, "--noise", 0.0, 1.0);
-          break;
-        case 'd':
-          duration = parseNumber(optarg, "--duration", 0.0, 1e9);
-          break;
-        case 'c':
-          options.faults.bad_checksum_every = toCount(optarg, "--bad-checksum-every");
-          break;
-        case 't':
-          options.faults.truncate_every = toCount(optarg, "--truncate-every");
-          break;
-        case 'e':
-          options.faults.error_status_every = toCount(optarg, "--error-status-every");
-          break;
-        case 'x':
-          options.faults.disconnect_every = toCount(optarg, "--disconnect-every");
-          break;
-        case 'D':
-          options.faults.down_s = toCount(optarg, "--down-ms") / 1000.0;
-          break;
-        case 'R':
-          robots_from = optarg;
-          break;
-        case 'v':
-          options.verbose = true;
-          break;
-        case 'h':
-          usage(stdout);
-          return 0;
-        default:
-          usage(stderr);
-          return 2;
-      }
-    }
-    if (optind != argc || options.scan_period_s <= 0.0) {
-      usage(stderr);
-      return 2;
-    }
+    if (pty && app.given("--listen")) throw OptionError("--pty and --listen exclude each other");
+    if (!period_ms.empty())
+      options.scan_period_s =
+          static_cast<double>(parseInteger(period_ms.c_str(), "--period-ms", 1, 60000)) / 1000.0;
+    if (!noise_text.empty()) noise = parseNumber(noise_text.c_str(), "--noise", 0.0, 1.0);
+    if (!duration_text.empty())
+      duration = parseNumber(duration_text.c_str(), "--duration", 0.0, 1e9);
+    int* const fault_counts[4] = {&options.faults.bad_checksum_every, &options.faults.truncate_every,
+                                  &options.faults.error_status_every,
+                                  &options.faults.disconnect_every};
+    for (int k = 0; k < 4; ++k)
+      if (!fault_text[k].empty()) *fault_counts[k] = toCount(fault_text[k].c_str(), kFaults[k]);
+    if (!down_ms.empty()) options.faults.down_s = toCount(down_ms.c_str(), "--down-ms") / 1000.0;
     Scene scene = scene_file.empty() ? Scene::paperDefault() : Scene::fromFile(scene_file);
     if (noise >= 0.0) scene.noise_m = noise;
 

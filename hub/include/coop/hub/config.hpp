@@ -64,6 +64,11 @@ struct HubConfig {
   bool hold_when_obstacles_stale = false;
   std::string status_file;         ///< if set, a JSON status snapshot rewritten periodically
   double status_interval_s = 0.2;  ///< its period [s]
+  /// Join replies (to addresses not authenticated in this session) per source
+  /// address: at most join_reply_burst at once, join_reply_rate_hz after that
+  /// (ReplyLimiter: the hub must not amplify forged traffic).
+  double join_reply_rate_hz = 2.0;
+  double join_reply_burst = 3.0;
 };
 
 /// Parses a configuration text; throws HubError naming the line on any error.

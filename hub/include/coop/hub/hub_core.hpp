@@ -20,6 +20,7 @@
 
 #include "coop/hub/config.hpp"
 #include "coop/hub/endpoint.hpp"
+#include "coop/hub/reply_limiter.hpp"
 #include "coop/wire/codec.hpp"
 
 namespace coop::hub {
@@ -35,6 +36,7 @@ struct HubStats {
   std::uint64_t rounds_ok = 0;       ///<   of which averaged over every robot
   std::uint64_t rounds_holding = 0;  ///<   of which holding (fault or failed mean)
   std::uint64_t join_replies = 0;    ///< agreements sent to a robot not yet bound to this session
+  std::uint64_t join_replies_limited = 0;  ///< join replies not sent: their source's rate limit
   std::uint64_t proposals = 0;       ///< fresh proposals accepted
   std::uint64_t timeouts = 0;        ///< times a robot went silent past its timeout
   std::uint64_t mean_failures = 0;   ///< rounds whose mean was ill defined (held instead)
@@ -138,6 +140,7 @@ class HubCore {
   bool stale_hold_ = false;      ///< the last round held because of stale obstacles
   bool robots_missing_ = false;  ///< the last round had a robot not live
   std::uint8_t last_round_flags_ = 0;
+  ReplyLimiter join_limiter_;  ///< join replies per source address (no amplification)
   HubStats stats_;
   std::array<bool, wire::kDropReasonCount> drop_logged_{};  ///< first drop per reason is logged
 };
