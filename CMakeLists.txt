@@ -57,6 +57,12 @@ if(COOP_BUILD_HOST_TOOLS)
   add_subdirectory(host_sim)
 endif()
 
+# cmake --install and the CMake package (find_package(coop)); cpack -G DEB.
+include(cmake/CoopInstall.cmake)
+if(NOT COOP_BARE_METAL)
+  include(cmake/CoopPackaging.cmake)
+endif()
+
 if(COOP_BUILD_TESTS)
   # The preset's configure found only packages of the groups its command
   # installs (scripts/deps/presets.txt). COOP_PRESET comes from CMakePresets.json.
@@ -67,6 +73,27 @@ if(COOP_BUILD_TESTS)
              COMMAND ${PROJECT_SOURCE_DIR}/tests/deps/check_preset_groups.sh ${COOP_PRESET}
                      ${CMAKE_BINARY_DIR}/CMakeCache.txt)
     set_tests_properties(deps.preset_groups PROPERTIES TIMEOUT 300)
+  endif()
+  # Install into a temporary prefix and build a project of a user's own on
+  # it (find_package(coop)): run on the host, configure and build only for
+  # the Cortex-M7 (tests/install/install_consume.sh).
+  if(NOT CMAKE_CROSSCOMPILING AND NOT COOP_SANITIZE)
+    add_test(NAME install.consume
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/install/install_consume.sh ${CMAKE_BINARY_DIR}
+                     ${PROJECT_SOURCE_DIR})
+    set_tests_properties(install.consume PROPERTIES TIMEOUT 300)
+  elseif(COOP_BARE_METAL AND CMAKE_TOOLCHAIN_FILE MATCHES "cortex-m7")
+    add_test(NAME install.consume
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/install/install_consume.sh ${CMAKE_BINARY_DIR}
+                     ${PROJECT_SOURCE_DIR} ${CMAKE_TOOLCHAIN_FILE})
+    set_tests_properties(install.consume PROPERTIES TIMEOUT 600)
+  endif()
+  # The Debian packages of this build: contents, control fields, units, lintian.
+  if(NOT COOP_BARE_METAL AND NOT COOP_SANITIZE)
+    add_test(NAME package.deb
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/package/check_packages.sh ${CMAKE_BINARY_DIR}
+                     ${CPACK_DEBIAN_PACKAGE_ARCHITECTURE})
+    set_tests_properties(package.deb PROPERTIES TIMEOUT 600)
   endif()
   # No GoogleTest on bare metal: the test images of firmware/targets/cortex-m
   # register their own ctest tests there (run under qemu-system-arm).
