@@ -43,6 +43,19 @@ TEST(HubConfig, ParsesEveryKey) {
   EXPECT_EQ(c.round_log, "/tmp/rounds.csv");
 }
 
+TEST(HubConfig, JoinReplyLimits) {
+  const HubConfig d = parseConfig("robots = 2, 3\nkey_file = k\n");
+  EXPECT_DOUBLE_EQ(d.join_reply_burst, 3.0);
+  EXPECT_DOUBLE_EQ(d.join_reply_rate_hz, 2.0);
+  const HubConfig c =
+      parseConfig("robots = 2, 3\nkey_file = k\njoin_reply_burst = 1\njoin_reply_rate_hz = 0.5\n");
+  EXPECT_DOUBLE_EQ(c.join_reply_burst, 1.0);
+  EXPECT_DOUBLE_EQ(c.join_reply_rate_hz, 0.5);
+  for (const char* bad : {"join_reply_burst = 0\n", "join_reply_burst = 1.5\n",
+                          "join_reply_rate_hz = 0\n", "join_reply_rate_hz = nan\n"})
+    EXPECT_THROW(parseConfig(std::string("robots = 2, 3\nkey_file = k\n") + bad), HubError) << bad;
+}
+
 TEST(HubConfig, RejectsBadFilesWithTheLineNumber) {
   const std::string ok = "robots = 2, 3\nkey_file = k\n";
   EXPECT_NO_THROW(parseConfig(ok));
