@@ -30,5 +30,5 @@ target_compile_definitions(coop_sim PUBLIC
   COOP_VERSION_STRING="${PROJECT_VERSION}")
 
 add_executable(coop-sim coop_sim_main.cpp)
-target_link_libraries(coop-sim PRIVATE coop_sim coop::settings)
+target_link_libraries(coop-sim PRIVATE coop_sim coop::cli coop::settings)
 add_dependencies(coop-sim coop-hub)
