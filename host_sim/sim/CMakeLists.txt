@@ -16,7 +16,7 @@ add_library(coop_sim STATIC
 target_include_directories(coop_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(coop_sim
   PUBLIC coop::hub coop::laser coop::planner mujoco::mujoco
-  PRIVATE coop_hub_tools nlohmann_json::nlohmann_json coop::settings)
+  PRIVATE coop_hub_tools coop::cli nlohmann_json::nlohmann_json coop::settings)
 # The plots need Debian's python3 (python3-matplotlib installs there), not
 # whichever python3 comes first on the PATH.
 find_program(COOP_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

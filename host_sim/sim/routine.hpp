@@ -38,7 +38,7 @@ struct Routine {
   Vec3<double> stickAt(double t) const;
 
   /// Parses and checks a routine; throws SimError naming the file position
-  /// (JSON path) of the problem.
+  /// (JSON path, as "stick.keyframes[2].x") of the problem.
   static Routine fromJson(const std::string& text, const std::string& origin);
   static Routine fromFile(const std::string& path);
 };

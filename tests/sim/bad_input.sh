@@ -28,7 +28,7 @@ expect "bad value for --period-ms" --period-ms 0
 expect "bad value for --period-ms" --period-ms nan
 expect "cannot open the routine file $work/none.json" --routine "$work/none.json"
 printf '{"duration_s": 1, "stick": {"keyframes": [{"t": 0, "x": 0, "z": 1}]}, "speed": 3}' >"$work/extra.json"
-expect '$.speed: unknown key' --routine "$work/extra.json"
+expect ': speed: unknown key' --routine "$work/extra.json"
 printf '{"duration_s": 1, "stick": {"keyframes": [' >"$work/cut.json"
 expect 'not valid JSON' --routine "$work/cut.json"
 expect "--kill-hub-at needs --live" --kill-hub-at 1

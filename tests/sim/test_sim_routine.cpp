@@ -37,19 +37,19 @@ TEST(SimRoutine, StickMovesSmoothlyBetweenKeyframesAndHolds) {
 TEST(SimRoutine, UnknownKeyIsNamedWithItsPath) {
   std::string bad = kGood;
   bad.replace(bad.find("\"z\": 0.8}, {\"t\": 2"), 8, "\"zz\": 0.8");
-  EXPECT_NE(errorOf(bad).find("$.stick.keyframes[1].zz: unknown key"), std::string::npos)
+  EXPECT_NE(errorOf(bad).find("stick.keyframes[1].zz: unknown key"), std::string::npos)
       << errorOf(bad);
-  EXPECT_NE(errorOf(R"({"duration_s": 1, "stik": {}})").find("$.stik: unknown key"),
+  EXPECT_NE(errorOf(R"({"duration_s": 1, "stik": {}})").find("stik: unknown key"),
             std::string::npos);
 }
 
 TEST(SimRoutine, BadValuesAreRefused) {
   EXPECT_NE(errorOf("{").find("not valid JSON"), std::string::npos);
   EXPECT_NE(errorOf(R"({"duration_s": -1, "stick": {"keyframes": [{"t":0,"x":0,"z":0}]}})")
-                .find("$.duration_s"),
+                .find("duration_s: must be"),
             std::string::npos);
   EXPECT_NE(errorOf(R"({"duration_s": 1, "stick": {"keyframes": [{"t":0,"x":"a","z":0}]}})")
-                .find("$.stick.keyframes[0].x: expected a number"),
+                .find("stick.keyframes[0].x: expected a number"),
             std::string::npos);
   EXPECT_NE(
       errorOf(
@@ -57,9 +57,9 @@ TEST(SimRoutine, BadValuesAreRefused) {
           .find("times must increase"),
       std::string::npos);
   EXPECT_NE(errorOf(R"({"duration_s": 1, "stick": {"keyframes": [{"t":0,"x":0}]}})")
-                .find("$.stick.keyframes[0].z: missing"),
+                .find("stick.keyframes[0].z: missing"),
             std::string::npos);
-  EXPECT_NE(errorOf(R"({"duration_s": 1})").find("$.stick: missing"), std::string::npos);
+  EXPECT_NE(errorOf(R"({"duration_s": 1})").find("stick: missing"), std::string::npos);
 }
 
 TEST(SimRoutine, MissingFileIsAClearError) {
