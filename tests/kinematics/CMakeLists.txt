@@ -1,5 +1,6 @@
 coop_add_test(test_forward_kinematics test_forward_kinematics.cpp LIBS coop::kinematics)
 coop_add_test(test_jacobian test_jacobian.cpp LIBS coop::kinematics)
+coop_add_test(test_jacobian_derivative test_jacobian_derivative.cpp LIBS coop::kinematics)
 coop_add_test(test_so3 test_so3.cpp LIBS coop::kinematics)
 coop_add_test(test_sincos test_sincos.cpp LIBS coop::kinematics)
 coop_add_test(test_pose_mean test_pose_mean.cpp LIBS coop::kinematics)

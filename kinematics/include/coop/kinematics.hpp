@@ -2,6 +2,7 @@
 // Umbrella header of the heap-free kinematics library.
 #include "coop/kinematics/forward_kinematics.hpp"
 #include "coop/kinematics/jacobian.hpp"
+#include "coop/kinematics/jacobian_derivative.hpp"
 #include "coop/kinematics/panda_model.hpp"
 #include "coop/kinematics/points_of_interest.hpp"
 #include "coop/kinematics/pose_error.hpp"

@@ -64,6 +64,23 @@ Vec3<Scalar> logSO3(const Mat3<Scalar>& R) {
   return theta * axis;
 }
 
+/// The inverse right Jacobian of SO(3) at w = log(E): log(E exp([d]x)) =
+/// w + Jr^-1(w) d + O(|d|^2),
+///   Jr^-1(w) = I + 1/2 [w]x + (1/theta^2 - (1 + cos theta) / (2 theta sin theta)) [w]x^2,
+/// the coefficient by its series near theta = 0 (1/12 + theta^2 / 720). It is
+/// singular at theta = pi (as the logarithm's derivative is).
+template <typename Scalar>
+Mat3<Scalar> rightJacobianInverseSO3(const Vec3<Scalar>& w) {
+  const Scalar theta2 = w.squaredNorm();
+  const Scalar theta = std::sqrt(theta2);
+  const Scalar small = std::is_same<Scalar, float>::value ? Scalar(2e-2) : Scalar(1e-3);
+  const Scalar c = theta < small ? Scalar(1) / Scalar(12) + theta2 / Scalar(720)
+                                 : Scalar(1) / theta2 - (Scalar(1) + std::cos(theta)) /
+                                                            (Scalar(2) * theta * std::sin(theta));
+  const Mat3<Scalar> k = skew(w);
+  return Mat3<Scalar>::Identity() + Scalar(0.5) * k + c * (k * k);
+}
+
 /// Unit quaternion of a rotation matrix, sign chosen with w >= 0.
 template <typename Scalar>
 Quat<Scalar> quaternionFromRotation(const Mat3<Scalar>& R) {

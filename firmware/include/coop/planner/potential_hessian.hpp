@@ -1,0 +1,123 @@
+#pragma once
+// The exact Jacobian -db/dq of the right-hand side b of Eq. (10) (LocalOptim)
+// and of Theta of Eq. (13) (GroupOptim), for the smooth law. With the solver's
+// gain-weighted parameters (gainWeightedParams: scalar-like gains) b = -grad P
+// for the potential P of fast_solver.hpp, so this is the Hessian of P:
+//   transport   -C(W x~) + J_obj^T W [J_v; Jr^-1(phi) J_w]      (W = W1 K_trp,
+//               phi the angular part of x~, Jr^-1 the log map's derivative;
+//               C(y) = d(J_obj^T y)/dq at fixed y, kinematics/jacobian_derivative.hpp)
+//   obstacles   -G (Jv^T M Jv + C_v(D)) per POI, G = W_obs K_obs,
+//               D = sum s d, M = sum s (I - u u^T) + (s'(r) / r) d d^T
+//               (d the POI minus the closest obstacle point, r = |d|, u the
+//               line's direction, 0 for a point; s' = ds/dr of the smooth weight)
+//   joint space W3 K_mpb
+//   limits      diag(W_lim K_lim (g(u_lo) + g(u_hi))), g(u) = u h'(u) + h(u)
+//               (1 beyond the margin's depth, 0 outside the margin).
+// Exact where P is twice differentiable: everywhere except on the band's edges
+// and the limit margin's edges, where h'' jumps (h' does not, so the Hessian
+// is continuous there).
+
+#include "coop/kinematics/jacobian_derivative.hpp"
+#include "coop/planner/planner_terms.hpp"
+
+namespace coop::detail {
+
+/// ds/dr of the smooth weight s(r) = h((r_obs - r) / band) (0 where s is flat).
+template <typename Scalar>
+Scalar smoothWeightSlope(Scalar r, Scalar r_obs, Scalar band) {
+  const Scalar c = std::min(std::max((r_obs - r) / band, Scalar(0)), Scalar(1));
+  return -Scalar(6) * c * (Scalar(1) - c) / band;
+}
+
+/// g(u) = d(u h(u))/du for the limit term, h clamped: 0 below 0, 1 above 1.
+template <typename Scalar>
+Scalar limitCurvature(Scalar u) {
+  const Scalar c = std::min(std::max(u, Scalar(0)), Scalar(1));
+  return u >= Scalar(1) ? Scalar(1) : c * c * (Scalar(9) - Scalar(8) * c);  // u h' + h
+}
+
+/// H -= the obstacle terms' part for the POI at x (base frame), moved by
+/// joints 1..last_joint with linear Jacobian Jv. ws.kin at the iterate.
+template <typename Scalar, typename Model>
+void addObstacleHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
+                        const Vec3<Scalar>& x, int last_joint,
+                        const LinearJacobian<Scalar, Model>& Jv, JointMatrix<Scalar, Model>& H) {
+  Mat3<Scalar> M = Mat3<Scalar>::Zero();
+  Vec3<Scalar> D = Vec3<Scalar>::Zero();
+  for (int n = 0; n < PlannerWorkspace<Scalar, Model>::kSlots; ++n) {
+    const Vec3<Scalar> u(ws.ux(n), ws.uy(n), ws.uz(n));
+    const Vec3<Scalar> rel = x - Vec3<Scalar>(ws.ox(n), ws.oy(n), ws.oz(n));
+    const Vec3<Scalar> d = rel - rel.dot(u) * u;
+    const Scalar r = d.norm();
+    const Scalar s = ws.in_use(n) * smoothstep((p.r_obs - r) / p.obstacle_band);
+    const Scalar slope = ws.in_use(n) * smoothWeightSlope(r, p.r_obs, p.obstacle_band);
+    D += s * d;
+    M += s * (Mat3<Scalar>::Identity() - u * u.transpose());
+    M += (slope / std::max(r, std::numeric_limits<Scalar>::min())) * (d * d.transpose());
+  }
+  const Mat3<Scalar> G = p.W_obs * p.K_obs;
+  JointMatrix<Scalar, Model> C;
+  contractedLinearJacobianDerivative(ws.kin, last_joint, x, Vec3<Scalar>(G * D), C);
+  const LinearJacobian<Scalar, Model> GMJ = (G * M) * Jv;
+  H.noalias() -= Jv.transpose() * GMJ;
+  H -= C;
+}
+
+/// H += the joint-space and limit terms' part at q.
+template <typename Scalar, typename Model>
+void addJointHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
+                     const JointVector<Scalar, Model>& q, JointMatrix<Scalar, Model>& H) {
+  H += p.W3 * p.K_mpb;
+  const Scalar m = p.limit_margin;
+  for (int i = 0; i < Model::kDof; ++i) {
+    const Scalar u_lo = (ws.q_lo(i) + m - q(i)) / m;
+    const Scalar u_hi = (q(i) - (ws.q_hi(i) - m)) / m;
+    H(i, i) += p.W_lim * p.K_lim * (limitCurvature(u_lo) + limitCurvature(u_hi));
+  }
+}
+
+/// H = -dTheta/dq of GroupOptim's terms (POIs from kGroupFirstPoi on) at q.
+/// Precondition: ws prepared with p, ws.kin and ws.b_T_obj at q
+/// (groupSystem or evaluateKinematics).
+template <typename Scalar, typename Model>
+void groupHessian(const Params<Scalar, Model>& p, PlannerWorkspace<Scalar, Model>& ws,
+                  const JointVector<Scalar, Model>& q, JointMatrix<Scalar, Model>& H) {
+  H.setZero();
+  addJointHessian(p, ws, q, H);
+  for (int j = kGroupFirstPoi; j < kPoiCount; ++j) {
+    const Poi poi = kAllPois[static_cast<std::size_t>(j)];
+    const int last = poiLastJoint<Model>(poi);
+    const Vec3<Scalar> x = poiAt(ws, j);
+    pointLinearJacobian(ws.kin, last, x, ws.Jv);
+    addObstacleHessian(p, ws, x, last, ws.Jv, H);
+  }
+}
+
+/// H = -db/dq of LocalOptim's Eq. (10) at q (all four POIs and the transport
+/// term). Precondition: ws prepared with p; ws.kin, ws.b_T_obj and ws.J_obj at
+/// q (localSystem or evaluateKinematics).
+template <typename Scalar, typename Model>
+void localHessian(const Params<Scalar, Model>& p, PlannerWorkspace<Scalar, Model>& ws,
+                  const JointVector<Scalar, Model>& q, const Transform<Scalar>& b_T_goal,
+                  JointMatrix<Scalar, Model>& H) {
+  constexpr int kDof = Model::kDof;
+  groupHessian(p, ws, q, H);
+  const Vec3<Scalar> x_obj = ws.b_T_obj.p;
+  ws.Jv = ws.J_obj.template topRows<3>();
+  addObstacleHessian(p, ws, x_obj, kDof, ws.Jv, H);
+  // Transport: b = J^T W x~, dx~/dq = -[J_v; Jr^-1(phi) J_w].
+  const Mat6<Scalar> W = p.W1 * p.K_trp;
+  const Vec6<Scalar> x = poseError(b_T_goal, ws.b_T_obj);
+  const Vec6<Scalar> y = W * x;
+  JointMatrix<Scalar, Model> C;
+  contractedJacobianDerivative(ws.kin, kDof, x_obj, Vec3<Scalar>(y.template head<3>()),
+                               Vec3<Scalar>(y.template tail<3>()), C);
+  Jacobian<Scalar, Model> dx = ws.J_obj;
+  dx.template bottomRows<3>() = rightJacobianInverseSO3(Vec3<Scalar>(x.template tail<3>())) *
+                                ws.J_obj.template bottomRows<3>();
+  const Jacobian<Scalar, Model> Wdx = W * dx;
+  H.noalias() += ws.J_obj.transpose() * Wdx;
+  H -= C;
+}
+
+}  // namespace coop::detail

@@ -1,0 +1,151 @@
+// The Jacobian derivatives (jacobian_derivative.hpp) and the log map's
+// derivative (rightJacobianInverseSO3) against central differences.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "coop/kinematics.hpp"
+#include "support/random_joints.hpp"
+
+namespace coop {
+namespace {
+
+constexpr int kSamples = 200;
+constexpr double kStep = 1e-6;
+constexpr int kDof = PandaModel::kDof;
+
+Transform<double> testGrasp() {
+  Transform<double> ee_T_obj;
+  ee_T_obj.R = expSO3(Vec3<double>(0.3, -0.2, 0.5));
+  ee_T_obj.p = Vec3<double>(0.17, 0.02, -0.05);
+  return ee_T_obj;
+}
+
+/// The full 6-row Jacobian of a POI (object: all joints, others their last joint).
+Jacobian<double> poiJacobian(const KinematicsData<double>& data, Poi poi) {
+  Jacobian<double> J;
+  pointJacobian(data, poiLastJoint(poi), poiPosition(data, testGrasp(), poi), J);
+  return J;
+}
+
+TEST(JacobianDerivative, EveryPoiJacobianDerivativeMatchesCentralDifferences) {
+  std::mt19937 rng(7);
+  KinematicsData<double> data;
+  KinematicsData<double> plus;
+  KinematicsData<double> minus;
+  for (const Poi poi : kAllPois) {
+    double worst = 0.0;
+    for (int n = 0; n < kSamples; ++n) {
+      const JointVector<double> q = test::randomJoints(rng);
+      forwardKinematics(data, q);
+      const Vec3<double> p = poiPosition(data, testGrasp(), poi);
+      for (int i = 0; i < kDof; ++i) {
+        JointVector<double> qp = q;
+        JointVector<double> qm = q;
+        qp(i) += kStep;
+        qm(i) -= kStep;
+        forwardKinematics(plus, qp);
+        forwardKinematics(minus, qm);
+        const Jacobian<double> fd =
+            (poiJacobian(plus, poi) - poiJacobian(minus, poi)) / (2 * kStep);
+        Jacobian<double> dJ;
+        pointJacobianDerivative(data, poiLastJoint(poi), p, i, dJ);
+        worst = std::max(worst, (fd - dJ).cwiseAbs().maxCoeff());
+      }
+    }
+    EXPECT_LT(worst, 1e-8) << toString(poi);
+  }
+}
+
+TEST(JacobianDerivative, ContractionIsTheDerivativeOfJTransposeY) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  KinematicsData<double> data;
+  KinematicsData<double> plus;
+  KinematicsData<double> minus;
+  for (const Poi poi : kAllPois) {
+    double worst = 0.0;
+    double worst_linear = 0.0;
+    double asymmetry = 0.0;
+    for (int n = 0; n < kSamples; ++n) {
+      const JointVector<double> q = test::randomJoints(rng);
+      const Vec3<double> yv(normal(rng), normal(rng), normal(rng));
+      const Vec3<double> yw(normal(rng), normal(rng), normal(rng));
+      Vec6<double> y;
+      y << yv, yw;
+      forwardKinematics(data, q);
+      const Vec3<double> p = poiPosition(data, testGrasp(), poi);
+      JointMatrix<double> C;
+      JointMatrix<double> Cv;
+      contractedJacobianDerivative(data, poiLastJoint(poi), p, yv, yw, C);
+      contractedLinearJacobianDerivative(data, poiLastJoint(poi), p, yv, Cv);
+      for (int i = 0; i < kDof; ++i) {
+        JointVector<double> qp = q;
+        JointVector<double> qm = q;
+        qp(i) += kStep;
+        qm(i) -= kStep;
+        forwardKinematics(plus, qp);
+        forwardKinematics(minus, qm);
+        const Jacobian<double> dJ =
+            (poiJacobian(plus, poi) - poiJacobian(minus, poi)) / (2 * kStep);
+        const JointVector<double> fd = dJ.transpose() * y;
+        const JointVector<double> fd_linear = dJ.topRows<3>().transpose() * yv;
+        worst = std::max(worst, (fd - C.col(i)).cwiseAbs().maxCoeff());
+        worst_linear = std::max(worst_linear, (fd_linear - Cv.col(i)).cwiseAbs().maxCoeff());
+      }
+      asymmetry = std::max(asymmetry, (Cv - Cv.transpose()).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LT(worst, 1e-8) << toString(poi);
+    EXPECT_LT(worst_linear, 1e-8) << toString(poi);
+    EXPECT_EQ(asymmetry, 0.0) << toString(poi);  // the Hessian of y . p
+  }
+}
+
+TEST(JacobianDerivative, JointsAfterAPoisFrameDoNotMoveItsJacobian) {
+  std::mt19937 rng(3);
+  KinematicsData<double> data;
+  const JointVector<double> q = test::randomJoints(rng);
+  forwardKinematics(data, q);
+  const int last = poiLastJoint(Poi::kElbow);
+  Jacobian<double> dJ;
+  for (int i = last; i < kDof; ++i) {
+    pointJacobianDerivative(data, last, poiPosition(data, testGrasp(), Poi::kElbow), i, dJ);
+    EXPECT_EQ(dJ.cwiseAbs().maxCoeff(), 0.0);
+  }
+}
+
+TEST(So3, RightJacobianInverseIsTheLogMapsDerivative) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  // Angles from the series branch to close to pi.
+  for (const double angle : {0.0, 1e-7, 5e-4, 2e-3, 0.1, 1.0, 2.0, 2.8}) {
+    double worst = 0.0;
+    for (int n = 0; n < 50; ++n) {
+      Vec3<double> axis(normal(rng), normal(rng), normal(rng));
+      axis.normalize();
+      const Vec3<double> w = angle * axis;
+      const Mat3<double> E = expSO3(w);
+      const Mat3<double> Jinv = rightJacobianInverseSO3(w);
+      for (int i = 0; i < 3; ++i) {
+        const Vec3<double> d = 1e-6 * Vec3<double>::Unit(i);
+        const Vec3<double> fd = (logSO3(Mat3<double>(E * expSO3(d))) -
+                                 logSO3(Mat3<double>(E * expSO3(Vec3<double>(-d))))) /
+                                2e-6;
+        worst = std::max(worst, (fd - Jinv.col(i)).cwiseAbs().maxCoeff());
+      }
+    }
+    EXPECT_LT(worst, 1e-7) << "angle " << angle;
+  }
+}
+
+TEST(So3, RightJacobianInverseInFloatAgreesWithDouble) {
+  for (const double angle : {0.0, 1e-3, 1.9e-2, 2.1e-2, 0.5, 2.0}) {
+    const Vec3<double> w = angle * Vec3<double>(0.48, -0.6, 0.64);
+    const Mat3<double> d = rightJacobianInverseSO3(w);
+    const Mat3<float> f = rightJacobianInverseSO3(Vec3<float>(w.cast<float>()));
+    EXPECT_LT((f.cast<double>() - d).cwiseAbs().maxCoeff(), 1e-6) << "angle " << angle;
+  }
+}
+
+}  // namespace
+}  // namespace coop
