@@ -21,18 +21,18 @@ expect() {  # expect WORD... -- ARGS: exit 2 and stderr containing WORDS
     echo "FAIL: coop-sim $* left a run folder behind"; fail=1
   fi
 }
-expect "unknown option --bogus" --bogus
-expect "missing value for --object" --routine "$routine" --object
-expect "bad value for --object: 'brick'" --object brick
-expect "bad value for --period-ms" --period-ms 0
-expect "bad value for --period-ms" --period-ms nan
+expect "not expected: --bogus" --bogus
+expect "--object: 1 required" --routine "$routine" --object
+expect "--object: brick not in {stud,tube}" --object brick
+expect "--period-ms: 0 is outside [1, 1000]" --period-ms 0
+expect "--period-ms: 'nan' is not a finite number" --period-ms nan
 expect "cannot open the routine file $work/none.json" --routine "$work/none.json"
 printf '{"duration_s": 1, "stick": {"keyframes": [{"t": 0, "x": 0, "z": 1}]}, "speed": 3}' >"$work/extra.json"
 expect ': speed: unknown key' --routine "$work/extra.json"
 printf '{"duration_s": 1, "stick": {"keyframes": [' >"$work/cut.json"
 expect 'not valid JSON' --routine "$work/cut.json"
 expect "--kill-hub-at needs --live" --kill-hub-at 1
-expect "unexpected argument 'extra'" extra
+expect "not expected: extra" extra
 expect "the hub program $work/no-hub is missing" --live --hub "$work/no-hub"
 mkdir "$work/exists"
 err=$("$sim" --out "$work/exists" --quiet 2>&1 >/dev/null); rc=$?
