@@ -114,7 +114,6 @@ class SimRobot {
     return tau.template cast<double>() + bias;
   }
 
-  const Joints& setPoint() const { return interp_.position(); }
 
  private:
   RobotSetup<double> setup_;

@@ -89,17 +89,16 @@ std::string summaryTable(const RunInfo& info, const std::vector<RunStats>& runs,
   const RunStats* u = find(runs, "uncoordinated");
   if (c != nullptr && u != nullptr) {
     std::snprintf(line, sizeof line,
-                  "  coordinated / uncoordinated: peak tension %.1f %%, peak moment %.1f %%%s\n",
+                  "  coordinated / uncoordinated: peak tension %.1f %%, peak moment %.1f %%",
                   100 * ratio(c->peak_tension_n, u->peak_tension_n),
-                  100 * ratio(c->peak_moment_nm, u->peak_moment_nm),
-                  info.object == "tube"
-                      ? (", peak deformation " +
-                         std::to_string(100 * ratio(c->peak_deformation_mm, u->peak_deformation_mm))
-                             .substr(0, 5) +
-                         " %")
-                            .c_str()
-                      : "");
+                  100 * ratio(c->peak_moment_nm, u->peak_moment_nm));
     s << line;
+    if (info.object == "tube") {
+      std::snprintf(line, sizeof line, ", peak deformation %.1f %%",
+                    100 * ratio(c->peak_deformation_mm, u->peak_deformation_mm));
+      s << line;
+    }
+    s << "\n";
   }
   if (scalar.present) {
     std::snprintf(

@@ -162,10 +162,8 @@ void appendTube(std::ostringstream& x, const TeamLayout& layout) {
       x << "<joint name=\"" << name << "_stretch\" type=\"slide\" axis=\"1 0 0\" " << stretch
         << "/>\n";
     }
-    const double from = i == 0 ? 0.0 : 0.0;
-    x << "<geom type=\"capsule\" fromto=\"" << num(from) << " 0 0 " << num(len) << " 0 0\" size=\""
-      << num(t.radius) << "\" mass=\"" << seg_mass << "\" " << kBodyContact
-      << " rgba=\"0.9 0.45 0.1 1\"/>\n";
+    x << "<geom type=\"capsule\" fromto=\"0 0 0 " << num(len) << " 0 0\" size=\"" << num(t.radius)
+      << "\" mass=\"" << seg_mass << "\" " << kBodyContact << " rgba=\"0.9 0.45 0.1 1\"/>\n";
     x << "<site name=\"tube_node" << i << "\" size=\"0.005\"/>\n";
   }
   for (int i = 0; i < t.segments; ++i) x << "</body>\n";
