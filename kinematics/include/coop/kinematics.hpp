@@ -1,6 +1,8 @@
 #pragma once
 // Umbrella header of the heap-free kinematics library.
+#include "coop/kinematics/dh_row.hpp"
 #include "coop/kinematics/forward_kinematics.hpp"
+#include "coop/kinematics/iiwa14_model.hpp"
 #include "coop/kinematics/jacobian.hpp"
 #include "coop/kinematics/jacobian_derivative.hpp"
 #include "coop/kinematics/panda_model.hpp"

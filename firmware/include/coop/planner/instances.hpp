@@ -1,13 +1,14 @@
 #pragma once
-// The planner's entry points for the Panda in double and float are compiled
-// once, in the coop::planner library (firmware/src/), instead of in every file
-// that calls them: each instantiation is a large, fully unrolled fixed-size
+// The planner's entry points for the Panda in double and float, and for the
+// iiwa 14 in double, are compiled once, in the coop::planner library
+// (firmware/src/), instead of in every file that calls them: each instantiation is a large, fully unrolled fixed-size
 // function that takes GCC minutes to optimise. Targets that link coop::planner
 // see COOP_PLANNER_PRECOMPILED and the extern declarations below; targets that
 // must compile the planner with their own flags (the no-heap tests with Eigen's
 // runtime guard, the bare-metal images) link coop::firmware alone and
 // instantiate it themselves.
 
+#include "coop/kinematics/iiwa14_model.hpp"
 #include "coop/kinematics/panda_model.hpp"
 #include "coop/planner/agreement.hpp"
 #include "coop/planner/group_optim.hpp"
@@ -63,6 +64,7 @@ COOP_AGREEMENT_INSTANCES(extern, double)
 COOP_AGREEMENT_INSTANCES(extern, float)
 COOP_PLANNER_INSTANCES(extern, double, PandaModel)
 COOP_PLANNER_INSTANCES(extern, float, PandaModel)
+COOP_PLANNER_INSTANCES(extern, double, Iiwa14Model)
 namespace detail {
 COOP_PLANNER_DETAIL_INSTANCES(extern, double, PandaModel)
 }  // namespace detail
