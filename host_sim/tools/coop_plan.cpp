@@ -6,7 +6,10 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <string>
+#include <variant>
+#include <vector>
 
 #include "coop/cli/cli.hpp"
 #include "json_path_parser.hpp"
@@ -30,10 +33,11 @@ json readInput(const std::string& path) {
   }
 }
 
-bool insideLimits(const coop::JointVector<double>& q) {
+template <typename Model>
+bool insideLimits(const coop::JointVector<double, Model>& q) {
   for (int i = 0; i < q.size(); ++i) {
     const auto k = static_cast<std::size_t>(i);
-    if (!(q(i) >= coop::PandaModel::kQMin[k] && q(i) <= coop::PandaModel::kQMax[k])) return false;
+    if (!(q(i) >= Model::kQMin[k] && q(i) <= Model::kQMax[k])) return false;
   }
   return true;
 }
@@ -42,20 +46,92 @@ json costsToJson(const coop::PlanCosts<double>& c) {
   return {{"trp", c.trp}, {"obs", c.obs}, {"mpb", c.mpb}, {"lim", c.lim}};
 }
 
+std::string robotField(int r) { return "robots[" + std::to_string(r) + "]"; }
+
+/// One robot's two planner calls, in its own model's types: LocalOptim when
+/// built, GroupOptim once the team has agreed on the object pose.
+template <typename Model>
+class RobotPlan {
+ public:
+  RobotPlan(const coop::tools::Scenario& s, int r) : s_(s), r_(r), params_(s.paramsOf<Model>(r)) {}
+
+  coop::Transform<double> proposeObjectPose() {
+    const auto k = static_cast<std::size_t>(r_);
+    const coop::Status st =
+        coop::localOptim(s_.robots[k], params_, ws_, s_.q[k], s_.w_T_goal, s_.obstacles, local_);
+    if (st != coop::Status::kOk) {
+      throw ScenarioError(robotField(r_) + ": LocalOptim rejected the input (" +
+                          coop::toString(st) + ")");
+    }
+    return local_.w_T_obj_d0;
+  }
+
+  json followAgreement(const coop::Transform<double>& agreed) {
+    const auto k = static_cast<std::size_t>(r_);
+    const coop::Status st =
+        coop::groupOptim(s_.robots[k], params_, ws_, s_.q[k], agreed, s_.obstacles, group_);
+    if (st != coop::Status::kOk) {
+      throw ScenarioError(robotField(r_) + ": GroupOptim rejected the input (" +
+                          coop::toString(st) + ")");
+    }
+    json robot;
+    robot["model"] = Model::kName;
+    robot["q_d0"] = coop::tools::jointsToJson(local_.q_d0);
+    robot["T_obj_d0"] = coop::tools::poseToJson(local_.w_T_obj_d0);
+    robot["q_d"] = coop::tools::jointsToJson(group_.q_d);
+    robot["T_obj"] = coop::tools::poseToJson(group_.w_T_obj);
+    robot["local_cost"] = costsToJson(local_.cost);
+    robot["group_cost"] = costsToJson(group_.cost);
+    robot["convergence"] = {
+        {"local_qdot", local_.convergence.last_qdot},
+        {"group_qdot", group_.convergence.last_qdot},
+        {"switches", local_.convergence.switches + group_.convergence.switches}};
+    robot["limits_ok"] = insideLimits<Model>(local_.q_d0) && insideLimits<Model>(group_.q_d);
+    robot["limit_active"] = local_.limit_active || group_.limit_active;
+    robot["damped"] = group_.damped;
+    robot["status"] = coop::toString(st);
+    return robot;
+  }
+
+ private:
+  const coop::tools::Scenario& s_;
+  int r_;
+  coop::Params<double, Model> params_;
+  coop::PlannerWorkspace<double, Model> ws_;
+  coop::LocalResult<double, Model> local_;
+  coop::GroupResult<double, Model> group_;
+};
+
+/// A robot's plan behind one type, whatever its model.
+class AnyRobotPlan {
+ public:
+  AnyRobotPlan(const coop::tools::Scenario& s, int r) : plan_(make(s, r)) {}
+  coop::Transform<double> proposeObjectPose() {
+    return std::visit([](auto& p) { return p.proposeObjectPose(); }, plan_);
+  }
+  json followAgreement(const coop::Transform<double>& agreed) {
+    return std::visit([&](auto& p) { return p.followAgreement(agreed); }, plan_);
+  }
+
+ private:
+  using Plans = std::variant<RobotPlan<coop::PandaModel>, RobotPlan<coop::Iiwa14Model>>;
+
+  static Plans make(const coop::tools::Scenario& s, int r) {
+    return coop::tools::withArmModel(s.model[static_cast<std::size_t>(r)], [&](auto model) {
+      return Plans(std::in_place_type<RobotPlan<decltype(model)>>, s, r);
+    });
+  }
+
+  Plans plan_;
+};
+
 json run(const coop::tools::Scenario& s) {
   using namespace coop;
-  PlannerWorkspace<double> ws;
-  std::array<LocalResult<double>, kMaxRobots> local{};
-  std::array<GroupResult<double>, kMaxRobots> group{};
+  std::vector<std::unique_ptr<AnyRobotPlan>> plans;
   PoseSet<double, kMaxRobots> proposals;
-  const auto robotField = [](int r) { return "robots[" + std::to_string(r) + "]"; };
   for (int r = 0; r < s.robot_count; ++r) {
-    const auto k = static_cast<std::size_t>(r);
-    const Status st =
-        localOptim(s.robots[k], s.params, ws, s.q[k], s.w_T_goal, s.obstacles, local[k]);
-    if (st != Status::kOk)
-      throw ScenarioError(robotField(r) + ": LocalOptim rejected the input (" + toString(st) + ")");
-    (void)proposals.push(local[k].w_T_obj_d0);
+    plans.push_back(std::make_unique<AnyRobotPlan>(s, r));
+    (void)proposals.push(plans.back()->proposeObjectPose());
   }
   Transform<double> agreed;
   const Status agreement = agreeOnObjectPose(proposals, agreed);
@@ -66,28 +142,7 @@ json run(const coop::tools::Scenario& s) {
   json out;
   out["T_obj_d"] = tools::poseToJson(agreed);
   out["robots"] = json::array();
-  for (int r = 0; r < s.robot_count; ++r) {
-    const auto k = static_cast<std::size_t>(r);
-    const Status st = groupOptim(s.robots[k], s.params, ws, s.q[k], agreed, s.obstacles, group[k]);
-    if (st != Status::kOk)
-      throw ScenarioError(robotField(r) + ": GroupOptim rejected the input (" + toString(st) + ")");
-    json robot;
-    robot["q_d0"] = tools::jointsToJson(local[k].q_d0);
-    robot["T_obj_d0"] = tools::poseToJson(local[k].w_T_obj_d0);
-    robot["q_d"] = tools::jointsToJson(group[k].q_d);
-    robot["T_obj"] = tools::poseToJson(group[k].w_T_obj);
-    robot["local_cost"] = costsToJson(local[k].cost);
-    robot["group_cost"] = costsToJson(group[k].cost);
-    robot["convergence"] = {
-        {"local_qdot", local[k].convergence.last_qdot},
-        {"group_qdot", group[k].convergence.last_qdot},
-        {"switches", local[k].convergence.switches + group[k].convergence.switches}};
-    robot["limits_ok"] = insideLimits(local[k].q_d0) && insideLimits(group[k].q_d);
-    robot["limit_active"] = local[k].limit_active || group[k].limit_active;
-    robot["damped"] = group[k].damped;
-    robot["status"] = toString(st);
-    out["robots"].push_back(robot);
-  }
+  for (auto& plan : plans) out["robots"].push_back(plan->followAgreement(agreed));
   return out;
 }
 
@@ -95,9 +150,9 @@ json run(const coop::tools::Scenario& s) {
 
 int main(int argc, char** argv) {
   coop::cli::App app("coop-plan",
-                      "Reads a scenario (JSON; stdin when no file is given), runs LocalOptim,\n"
-                      "the agreement and GroupOptim for every robot, and writes\n"
-                      "{\"T_obj_d\": pose, \"robots\": [...]} to stdout (README, \"coop-plan\").");
+                     "Reads a scenario (JSON; stdin when no file is given), runs LocalOptim,\n"
+                     "the agreement and GroupOptim for every robot, and writes\n"
+                     "{\"T_obj_d\": pose, \"robots\": [...]} to stdout (README, \"coop-plan\").");
   std::string path;
   app.positional("SCENARIO", path, "the scenario file, e.g. host_sim/scenarios/paper_two_arms.json")
       .file();

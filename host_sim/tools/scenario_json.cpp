@@ -82,22 +82,25 @@ const json& required(const json& obj, const char* key, const std::string& field)
   return obj[key];
 }
 
-void parseParams(const json& p, Params<double>& out) {
+template <typename Model>
+void parseParams(const json& p, Params<double, Model>& out) {
+  constexpr int kDof = Model::kDof;
   if (!p.is_object()) fail("params", "expected an object");
   rejectUnknownKeys(p, "params",
-                    {"K_trp", "W1", "K_obs", "W_obs", "K_mpb", "W3", "q_mpb", "r_obs", "T_itr",
-                     "dt_itr", "obstacle_band", "limit_margin", "K_lim", "W_lim", "damping_sigma",
-                     "q_tolerance", "early_exit_qdot", "obstacle_law", "solver",
-                     "fast_iterations"});
+                    {"K_trp",           "W1",           "K_obs",         "W_obs",
+                     "K_mpb",           "W3",           "q_mpb",         "r_obs",
+                     "T_itr",           "dt_itr",       "obstacle_band", "limit_margin",
+                     "K_lim",           "W_lim",        "damping_sigma", "q_tolerance",
+                     "early_exit_qdot", "obstacle_law", "solver",        "fast_iterations"});
   const auto has = [&](const char* k) { return p.contains(k); };
   const auto at = [&](const char* k) { return "params." + std::string(k); };
   if (has("K_trp")) out.K_trp = matrix<6>(p["K_trp"], at("K_trp"));
   if (has("W1")) out.W1 = matrix<6>(p["W1"], at("W1"));
   if (has("K_obs")) out.K_obs = matrix<3>(p["K_obs"], at("K_obs"));
   if (has("W_obs")) out.W_obs = matrix<3>(p["W_obs"], at("W_obs"));
-  if (has("K_mpb")) out.K_mpb = matrix<7>(p["K_mpb"], at("K_mpb"));
-  if (has("W3")) out.W3 = matrix<7>(p["W3"], at("W3"));
-  if (has("q_mpb")) out.q_mpb = vector<7>(p["q_mpb"], at("q_mpb"));
+  if (has("K_mpb")) out.K_mpb = matrix<kDof>(p["K_mpb"], at("K_mpb"));
+  if (has("W3")) out.W3 = matrix<kDof>(p["W3"], at("W3"));
+  if (has("q_mpb")) out.q_mpb = vector<kDof>(p["q_mpb"], at("q_mpb"));
   const std::pair<const char*, double*> scalars[] = {
       {"r_obs", &out.r_obs},
       {"T_itr", &out.T_itr},
@@ -153,8 +156,39 @@ void parseParams(const json& p, Params<double>& out) {
          "W_obs K_obs a multiple of the identity)");
   }
   const Status s = validateParams(out);
-  if (s != Status::kOk)
-    fail("params", std::string("rejected by the planner (") + toString(s) + ")");
+  if (s != Status::kOk) {
+    fail("params",
+         std::string("rejected by the planner for the ") + Model::kName + " (" + toString(s) + ")");
+  }
+}
+
+/// Robot r's own q_mpb, checked against its model's limits.
+template <typename Model>
+void parseRobotQMpb(const json& robot, const std::string& f, Scenario& s, std::size_t r) {
+  s.q_mpb[r] = vector<Model::kDof>(robot["q_mpb"], f + ".q_mpb");
+  s.has_q_mpb[r] = true;
+  if (validateJoints<double, Model>(s.q_mpb[r], 0.0) != Status::kOk) {
+    fail(f + ".q_mpb", std::string("outside the ") + Model::kName + "'s joint limits");
+  }
+}
+
+template <typename Model>
+void parseRobotJoints(const json& robot, const std::string& f, Scenario& s, std::size_t r) {
+  const double tolerance = s.paramsOf<Model>(static_cast<int>(r)).q_tolerance;
+  s.q[r] = vector<Model::kDof>(required(robot, "q", f), f + ".q");
+  if (validateJoints<double, Model>(s.q[r], tolerance) != Status::kOk) {
+    fail(f + ".q", std::string("outside the ") + Model::kName + "'s joint limits");
+  }
+}
+
+ArmModel robotModel(const json& robot, const std::string& f) {
+  if (!robot.is_object() || !robot.contains("model")) return ArmModel::kPanda;
+  const json& name = robot["model"];
+  ArmModel model = ArmModel::kPanda;
+  if (!name.is_string() || !armModelFromName(name.get<std::string>(), model)) {
+    fail(f + ".model", std::string("expected one of ") + kArmModelNames);
+  }
+  return model;
 }
 
 }  // namespace
@@ -163,7 +197,6 @@ Scenario parseScenario(const json& doc) {
   if (!doc.is_object()) fail("scenario", "expected a JSON object");
   rejectUnknownKeys(doc, "", {"params", "object_goal", "obstacles", "robots"});
   Scenario s;
-  if (doc.contains("params")) parseParams(doc["params"], s.params);
   s.w_T_goal = pose(required(doc, "object_goal", ""), "object_goal");
   if (doc.contains("obstacles")) {
     const json& list = doc["obstacles"];
@@ -188,15 +221,30 @@ Scenario parseScenario(const json& doc) {
   if (!robots.is_array() || robots.empty()) fail("robots", "expected a non-empty list");
   if (robots.size() > kMaxRobots)
     fail("robots", "at most " + std::to_string(kMaxRobots) + " robots");
+  bool has_model[2] = {false, false};
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    s.model[r] = robotModel(robots[r], "robots[" + std::to_string(r) + "]");
+    has_model[static_cast<int>(s.model[r])] = true;
+  }
+  // One q_mpb for arms of different kinematics means nothing: say where it goes.
+  if (has_model[0] && has_model[1] && doc.contains("params") && doc["params"].is_object() &&
+      doc["params"].contains("q_mpb")) {
+    fail("params.q_mpb", "a mixed team gives q_mpb per robot (robots[i].q_mpb)");
+  }
+  const json no_params = json::object();
+  const json& params = doc.contains("params") ? doc["params"] : no_params;
+  if (has_model[0]) parseParams(params, s.panda_params);
+  if (has_model[1]) parseParams(params, s.iiwa14_params);
   for (std::size_t r = 0; r < robots.size(); ++r) {
     const std::string f = "robots[" + std::to_string(r) + "]";
-    rejectUnknownKeys(robots[r], f, {"base", "ee_T_obj", "q"});
+    rejectUnknownKeys(robots[r], f, {"base", "ee_T_obj", "q", "model", "q_mpb"});
     s.robots[r].w_T_b = pose(required(robots[r], "base", f), f + ".base");
     s.robots[r].ee_T_obj = pose(required(robots[r], "ee_T_obj", f), f + ".ee_T_obj");
-    s.q[r] = vector<7>(required(robots[r], "q", f), f + ".q");
-    if (validateJoints<double, PandaModel>(s.q[r], s.params.q_tolerance) != Status::kOk) {
-      fail(f + ".q", "outside the joint limits");
-    }
+    withArmModel(s.model[r], [&](auto model) {
+      using Model = decltype(model);
+      parseRobotJoints<Model>(robots[r], f, s, r);
+      if (robots[r].contains("q_mpb")) parseRobotQMpb<Model>(robots[r], f, s, r);
+    });
   }
   s.robot_count = static_cast<int>(robots.size());
   return s;

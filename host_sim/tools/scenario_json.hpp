@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "arm_model.hpp"
 #include "coop/planner.hpp"
 
 namespace coop::tools {
@@ -19,14 +20,39 @@ class ScenarioError : public std::runtime_error {
 };
 
 /// A parsed scenario: the team, the goal, the obstacles and the parameters.
+/// The "params" object holds for every robot; each model gets its own copy
+/// (Params is typed on the model: its q_mpb defaults to that arm's pose).
 struct Scenario {
-  Params<double> params;
+  Params<double, PandaModel> panda_params;
+  Params<double, Iiwa14Model> iiwa14_params;
   Transform<double> w_T_goal;
   ObstacleSet<double> obstacles;
   std::array<RobotSetup<double>, kMaxRobots> robots{};
   std::array<JointVector<double>, kMaxRobots> q{};
+  std::array<ArmModel, kMaxRobots> model{};
+  /// robots[r].q_mpb when given (else the model's params.q_mpb).
+  std::array<JointVector<double>, kMaxRobots> q_mpb{};
+  std::array<bool, kMaxRobots> has_q_mpb{};
   int robot_count = 0;
+
+  /// Robot r's parameters (its model's, with its own q_mpb if it has one).
+  template <typename Model>
+  Params<double, Model> paramsOf(int r) const;
 };
+
+template <>
+inline Params<double, PandaModel> Scenario::paramsOf<PandaModel>(int r) const {
+  Params<double, PandaModel> p = panda_params;
+  if (has_q_mpb[static_cast<std::size_t>(r)]) p.q_mpb = q_mpb[static_cast<std::size_t>(r)];
+  return p;
+}
+
+template <>
+inline Params<double, Iiwa14Model> Scenario::paramsOf<Iiwa14Model>(int r) const {
+  Params<double, Iiwa14Model> p = iiwa14_params;
+  if (has_q_mpb[static_cast<std::size_t>(r)]) p.q_mpb = q_mpb[static_cast<std::size_t>(r)];
+  return p;
+}
 
 /// Parses and validates a scenario document; throws ScenarioError.
 Scenario parseScenario(const nlohmann::json& doc);

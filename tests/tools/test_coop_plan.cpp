@@ -43,10 +43,12 @@ ProcessResult runProcess(const std::string& command, const std::string& input) {
   return r;
 }
 
-std::string paperScenario() {
-  std::ifstream in(std::string(COOP_SCENARIO_DIR) + "/paper_two_arms.json");
+std::string scenarioFile(const std::string& name) {
+  std::ifstream in(std::string(COOP_SCENARIO_DIR) + "/" + name);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
+
+std::string paperScenario() { return scenarioFile("paper_two_arms.json"); }
 
 coop::Vec3<double> vec3(const json& v) {
   return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
@@ -71,6 +73,82 @@ TEST(CoopPlan, PlansThePaperScenarioAndEveryRobotHoldsTheAgreement) {
     EXPECT_GE(robot["local_cost"]["trp"].get<double>(), 0.0);
     EXPECT_TRUE(robot["convergence"].contains("local_qdot"));
   }
+}
+
+template <typename Model>
+bool withinModelLimits(const json& q) {
+  for (std::size_t i = 0; i < static_cast<std::size_t>(Model::kDof); ++i) {
+    const double x = q[i].get<double>();
+    if (!(x >= Model::kQMin[i] && x <= Model::kQMax[i])) return false;
+  }
+  return true;
+}
+
+// The mixed teams: a Panda and an iiwa 14; two Pandas and an iiwa. Each robot
+// plans with its own model, they exchange only object poses, and after
+// GroupOptim each holds the agreed pose within the all-Panda scenario's bound.
+TEST(CoopPlan, MixedTeamsAgreeAndEveryArmHoldsTheAgreementWithinItsOwnLimits) {
+  const std::pair<const char*, std::vector<std::string>> teams[] = {
+      {"mixed_two_arms.json", {"panda", "iiwa14"}},
+      {"mixed_three_arms.json", {"panda", "panda", "iiwa14"}},
+  };
+  for (const auto& [file, models] : teams) {
+    const ProcessResult r = runProcess(COOP_PLAN_BIN, scenarioFile(file));
+    ASSERT_EQ(r.code, 0) << file << ": " << r.err;
+    const json out = json::parse(r.out);
+    ASSERT_EQ(out["robots"].size(), models.size()) << file;
+    const coop::Vec3<double> agreed = vec3(out["T_obj_d"]["p"]);
+    coop::Vec3<double> mean = coop::Vec3<double>::Zero();
+    for (const auto& robot : out["robots"]) mean += vec3(robot["T_obj_d0"]["p"]);
+    mean /= static_cast<double>(models.size());
+    EXPECT_LT((mean - agreed).norm(), 1e-12) << file;
+    // The stick near robot 1's elbow moves its proposal away from the others'.
+    EXPECT_GT(
+        (vec3(out["robots"][0]["T_obj_d0"]["p"]) - vec3(out["robots"][1]["T_obj_d0"]["p"])).norm(),
+        0.01)
+        << file;
+    for (std::size_t k = 0; k < models.size(); ++k) {
+      const json& robot = out["robots"][k];
+      EXPECT_EQ(robot["model"], models[k]) << file << " robot " << k;
+      EXPECT_EQ(robot["status"], "ok") << file << " robot " << k;
+      EXPECT_LT((vec3(robot["T_obj"]["p"]) - agreed).norm(), 1e-3) << file << " robot " << k;
+      const bool inside = models[k] == "iiwa14"
+                              ? withinModelLimits<coop::Iiwa14Model>(robot["q_d"]) &&
+                                    withinModelLimits<coop::Iiwa14Model>(robot["q_d0"])
+                              : withinModelLimits<coop::PandaModel>(robot["q_d"]) &&
+                                    withinModelLimits<coop::PandaModel>(robot["q_d0"]);
+      EXPECT_TRUE(inside) << file << " robot " << k;
+      EXPECT_TRUE(robot["limits_ok"].get<bool>()) << file << " robot " << k;
+    }
+  }
+}
+
+TEST(CoopPlan, APandaIsTheDefaultModel) {
+  json doc = json::parse(paperScenario());
+  for (auto& robot : doc["robots"]) robot["model"] = "panda";
+  const ProcessResult a = runProcess(COOP_PLAN_BIN, paperScenario());
+  const ProcessResult b = runProcess(COOP_PLAN_BIN, doc.dump());
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_EQ(a.out, b.out);
+}
+
+TEST(CoopPlan, ARobotsOwnQMpbIsItsJointSpaceTarget) {
+  // The iiwa alone, its goal where it already holds the object: it moves
+  // only towards its own q_mpb, which here differs from the model's in A1.
+  json doc = json::parse(scenarioFile("mixed_two_arms.json"));
+  json robot = doc["robots"][1];
+  doc["robots"] = json::array({robot});
+  doc.erase("obstacles");
+  doc["params"]["T_itr"] = 30;
+  json q_mpb = robot["q"];
+  q_mpb[0] = 0.3;
+  doc["robots"][0]["q_mpb"] = q_mpb;
+  const ProcessResult r = runProcess(COOP_PLAN_BIN, doc.dump());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json out = json::parse(r.out);
+  const double a1 = out["robots"][0]["q_d0"][0].get<double>();
+  EXPECT_GT(a1, 0.05);  // pulled towards 0.3 against the transport term
+  EXPECT_LT(a1, 0.3);
 }
 
 TEST(CoopPlan, ReadsAFileArgumentLikeStdin) {
@@ -161,6 +239,28 @@ TEST(CoopPlan, BadInputGetsAOneLineErrorNamingTheFieldAndExitCode2) {
        "object_goal.R: unknown key"},
       {"unknown obstacle key", [](json& j) { j["obstacles"][0]["radius"] = 0.1; },
        "obstacles[0].radius: unknown key"},
+      {"unknown model", [](json& j) { j["robots"][1]["model"] = "ur5"; }, "robots[1].model"},
+      {"model not a string", [](json& j) { j["robots"][0]["model"] = 1; }, "robots[0].model"},
+      // Inside the Panda's range of A4, outside the iiwa's (+-120 deg).
+      {"q outside the iiwa's limits",
+       [](json& j) {
+         j["robots"][1]["model"] = "iiwa14";
+         j["robots"][1]["q"] = {0, 0.38, 0, -2.5, 0, 1.6, 0};
+       },
+       "robots[1].q: outside the iiwa14's joint limits"},
+      {"one q_mpb for a mixed team",
+       [](json& j) {
+         j["robots"][1]["model"] = "iiwa14";
+         j["robots"][1]["q"] = {0, 0.38, 0, -1.16, 0, 1.6, 0};
+         j["params"]["q_mpb"] = j["robots"][0]["q"];
+       },
+       "params.q_mpb: a mixed team"},
+      {"robot q_mpb outside its limits",
+       [](json& j) {
+         j["robots"][0]["q_mpb"] = j["robots"][0]["q"];
+         j["robots"][0]["q_mpb"][3] = 0.5;
+       },
+       "robots[0].q_mpb"},
   };
   for (const BadCase& c : cases) {
     json doc = json::parse(paperScenario());

@@ -1,8 +1,8 @@
 #pragma once
 // The planner's entry points for the Panda in double and float, and for the
 // iiwa 14 in double, are compiled once, in the coop::planner library
-// (firmware/src/), instead of in every file that calls them: each instantiation is a large, fully unrolled fixed-size
-// function that takes GCC minutes to optimise. Targets that link coop::planner
+// (firmware/src/), instead of in every file that calls them: each instantiation is a large, fully
+// unrolled fixed-size function that takes GCC minutes to optimise. Targets that link coop::planner
 // see COOP_PLANNER_PRECOMPILED and the extern declarations below; targets that
 // must compile the planner with their own flags (the no-heap tests with Eigen's
 // runtime guard, the bare-metal images) link coop::firmware alone and

@@ -53,9 +53,8 @@ struct Iiwa14Model {
   static constexpr double kHandYawSin = 0.0;  ///< sin(kHandYaw)
 
   /// Joint position limits [rad] and velocity limits [rad/s].
-  static constexpr std::array<double, kDof> kQMin{-170 * kDeg, -120 * kDeg, -170 * kDeg,
-                                                  -120 * kDeg, -170 * kDeg, -120 * kDeg,
-                                                  -175 * kDeg};
+  static constexpr std::array<double, kDof> kQMin{
+      -170 * kDeg, -120 * kDeg, -170 * kDeg, -120 * kDeg, -170 * kDeg, -120 * kDeg, -175 * kDeg};
   static constexpr std::array<double, kDof> kQMax{170 * kDeg, 120 * kDeg, 170 * kDeg, 120 * kDeg,
                                                   170 * kDeg, 120 * kDeg, 175 * kDeg};
   static constexpr std::array<double, kDof> kQdotMax{85 * kDeg,  85 * kDeg,  100 * kDeg, 75 * kDeg,
@@ -70,8 +69,8 @@ struct Iiwa14Model {
   /// floor (a grid search over A2 and A4, A6 = pi - A2 + A4 keeping the
   /// gripper vertical; sqrt(det) = 0.110 there, TCP 0.556 m in front of the
   /// base).
-  static constexpr std::array<double, kDof> kQReady{0.0, 0.38, 0.0, -1.16, 0.0,
-                                                    kPi - 0.38 - 1.16, 0.0};
+  static constexpr std::array<double, kDof> kQReady{0.0, 0.38, 0.0, -1.16, 0.0, kPi - 0.38 - 1.16,
+                                                    0.0};
 
   /// DH frames whose origins are the elbow (A4's axis meets A3's) and wrist
   /// (the wrist centre, where A5, A6 and A7 meet) points of interest.
