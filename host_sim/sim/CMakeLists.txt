@@ -3,6 +3,7 @@ find_package(mujoco REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(coop_sim STATIC
+  arm_model.cpp
   team_model.cpp
   world.cpp
   internal_load.cpp

@@ -44,6 +44,7 @@ bool wholeMilliseconds(double ms) { return std::round(ms) == ms; }
 int main(int argc, char** argv) {
   std::string routine_path = std::string(COOP_SIM_DATA_DIR) + "/routines/paper.json";
   std::string object = "stud";
+  std::string team = "panda,panda";
   std::string modes = "both";
   std::string scalar = "double";
   std::string out_dir;
@@ -52,12 +53,16 @@ int main(int argc, char** argv) {
   double period_ms = 10, latency_ms = 3, smoothing_ms = 100, kill_at = -1, down_s = 1;
 
   coop::cli::App app("coop-sim",
-                     "The paper's experiment in MuJoCo: two Pandas carry an object while a stick "
+                     "The paper's experiment in MuJoCo: a team of arms (two Pandas by default) "
+                     "carry an object while a stick "
                      "moves past them; every robot runs its firmware node, the hub averages the "
                      "proposals and reads the virtual Hokuyo; the internal load is measured.");
   app.option("--routine", routine_path, "the stick's routine (JSON; default: the paper's)").file();
   app.option("--object", object, "stud (rigid steel stud, default) or tube (elastic tube)")
       .choices({"stud", "tube"});
+  app.option("--team", team,
+             "the robots' models, robot 1 first, comma-separated: panda or iiwa14 (default "
+             "panda,panda: the paper's team; e.g. panda,iiwa14 or panda,panda,iiwa14)");
   app.option("--modes", modes, "both (default), coordinated or uncoordinated")
       .choices({"both", "coordinated", "uncoordinated"});
   app.flag("--live", live,
@@ -65,7 +70,8 @@ int main(int argc, char** argv) {
            "lockstep, the hub in memory on simulated time)");
   app.option("--hub", hub_program, "the coop-hub executable for --live (default: beside coop-sim)")
       .file();
-  app.option("--kill-hub-at", kill_at, "--live: kill the hub S seconds into each run").range(0, 3600);
+  app.option("--kill-hub-at", kill_at, "--live: kill the hub S seconds into each run")
+      .range(0, 3600);
   app.option("--hub-down", down_s, "... and start it again S seconds later (default 1)")
       .range(0.01, 60);
   app.option("--scalar", scalar,
@@ -93,7 +99,20 @@ int main(int argc, char** argv) {
   if (latency_ms >= period_ms) return app.fail("--latency-ms must be shorter than --period-ms");
   if (smoothing_ms < period_ms) return app.fail("--smoothing-ms must be at least --period-ms");
   if (live && ::access(hub_program.c_str(), X_OK) != 0)
-    return app.fail("the hub program " + hub_program + " is missing (build coop-hub or pass --hub)");
+    return app.fail("the hub program " + hub_program +
+                    " is missing (build coop-hub or pass --hub)");
+  std::vector<coop::sim::ArmModel> models;
+  try {
+    models = coop::sim::parseTeam(team);
+  } catch (const SimError& e) {
+    return app.fail(std::string("--team: ") + e.what());
+  }
+  if (object == "tube" && models.size() != 2)
+    return app.fail("the elastic tube is held by exactly two robots (--team)");
+  if (scalar == "float")
+    for (const coop::sim::ArmModel m : models)
+      if (m != coop::sim::ArmModel::kPanda)
+        return app.fail("--scalar float: the float firmware is built for the Panda only");
   if (out_dir.empty()) out_dir = defaultRunDir();
   if (fs::exists(out_dir))
     return app.fail("the run folder " + out_dir + " exists already (choose another --out)");
@@ -120,6 +139,7 @@ int main(int argc, char** argv) {
   fs::copy_file(routine_path, staging + "/routine.json", ec);
 
   coop::sim::ExperimentOptions opt;
+  opt.team = models;
   opt.object = object == "stud" ? coop::sim::ObjectKind::kStud : coop::sim::ObjectKind::kTube;
   opt.live = live;
   opt.use_float = scalar == "float";
@@ -165,11 +185,12 @@ int main(int argc, char** argv) {
 
   coop::sim::RunInfo info;
   info.routine = routine.name.empty() ? routine_path : routine.name;
+  info.team = coop::sim::teamName(models);
   info.object = object;
   info.hub = live ? "live" : "lockstep";
   info.scalar = scalar;
   info.period_ms = period_ms;
-  for (const auto& robot : coop::sim::paperLayout(opt.object).robots)
+  for (const auto& robot : coop::sim::teamLayout(models, opt.object).robots)
     info.bases.push_back(robot.w_T_b.p);
   std::ofstream(staging + "/summary.json") << coop::sim::summaryJson(info, runs, comparison);
   const std::string table = coop::sim::summaryTable(info, runs, comparison);

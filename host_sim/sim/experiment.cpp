@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <stdexcept>
 #include <thread>
 
 #include "coop/hub/config.hpp"
@@ -102,7 +103,12 @@ class TeamRun {
   };
 
   static TeamLayout layoutFor(const ExperimentOptions& o, const Routine& routine) {
-    TeamLayout layout = paperLayout(o.object);
+    TeamLayout layout;
+    try {
+      layout = teamLayout(o.team, o.object);
+    } catch (const std::invalid_argument& e) {
+      throw SimError(e.what());
+    }
     layout.stick_radius = routine.stick_radius;
     return layout;
   }
@@ -170,8 +176,7 @@ class TeamRun {
   }
 
   void makeRobots() {
-    Params<Scalar> params;
-    params.obstacle_law = ObstacleLaw::kSmooth;
+    const auto configure = [](auto& params) { params.obstacle_law = ObstacleLaw::kSmooth; };
     for (int r = 0; r < robotCount(); ++r) {
       node::NodeConfig nc;
       nc.robot_id = static_cast<std::uint8_t>(r + 1);
@@ -183,9 +188,9 @@ class TeamRun {
       // awaited up to half the period (the node's 2 ms default suits robots
       // planning side by side).
       nc.agreement_deadline_ns = static_cast<std::int64_t>(o_.period_s * 0.5e9);
-      robots_.push_back(
-          std::make_unique<SimRobot<Scalar>>(nc, auth_, layout_.robots[static_cast<std::size_t>(r)],
-                                             params, o_.coordinated, layout_.q_start, kDt));
+      const auto i = static_cast<std::size_t>(r);
+      robots_.push_back(makeSimArm<Scalar>(layout_.models[i], nc, auth_, layout_.robots[i],
+                                           o_.coordinated, layout_.q_start[i], kDt, configure));
       if (o_.live) {
         udp_.push_back(std::make_unique<linux_target::UdpTransport>());
         if (udp_.back()->open("127.0.0.1", hub_port_) != Status::kOk)
@@ -228,7 +233,7 @@ class TeamRun {
       q_now[i] = world_.q(static_cast<int>(i)).cast<Scalar>();
       std::size_t n = 0;
       const auto t0 = Clock::now();
-      reports_[i] = robots_[i]->node().beginCycle(q_now[i], goal(), buf_.data(), buf_.size(), n);
+      reports_[i] = robots_[i]->beginCycle(q_now[i], goal(), buf_.data(), buf_.size(), n);
       spent[i] += secondsSince(t0);
       if (n > 0) propose(i, n, now_ns);
     }
@@ -241,7 +246,7 @@ class TeamRun {
     for (std::size_t i = 0; i < robots_.size(); ++i) {
       const auto t0 = Clock::now();
       JointVector<Scalar> q_ref = q_now[i];
-      robots_[i]->node().finishCycle(q_now[i], now_ns, q_ref, reports_[i]);
+      robots_[i]->finishCycle(q_now[i], now_ns, q_ref, reports_[i]);
       spent[i] += secondsSince(t0);
       plan_ms_[i] = spent[i] * 1e3;
       meter_.addPlanTime(plan_ms_[i]);
@@ -271,19 +276,19 @@ class TeamRun {
     for (const hub::Outgoing& g : out_) {
       const int to = g.to.port - kFirstRobotPort;
       if (to >= 0 && to < robotCount())
-        (void)robots_[static_cast<std::size_t>(to)]->node().onDatagram(g.bytes.data(),
-                                                                       g.bytes.size(), now_ns);
+        (void)robots_[static_cast<std::size_t>(to)]->onDatagram(g.bytes.data(), g.bytes.size(),
+                                                                now_ns);
     }
   }
 
   /// Live: this cycle's agreements on every robot's socket, up to the deadline.
   void awaitAgreements(Clock::time_point cycle_wall, std::int64_t now_ns) {
     const double deadline_s =
-        static_cast<double>(robots_[0]->node().config().agreement_deadline_ns) * 1e-9;
+        static_cast<double>(robots_[0]->config().agreement_deadline_ns) * 1e-9;
     while (secondsSince(cycle_wall) < deadline_s) {
       bool all = true;
       for (std::size_t i = 0; i < robots_.size(); ++i) {
-        auto& node = robots_[i]->node();
+        SimArm<Scalar>& node = *robots_[i];
         if (node.agreedThisCycle()) continue;
         all = false;
         const std::size_t got = udp_[i]->receive(buf_.data(), buf_.size(), 100'000);
@@ -317,7 +322,7 @@ class TeamRun {
     std::vector<RobotRow> rows(robots_.size());
     std::vector<double> trajectory;
     for (std::size_t i = 0; i < robots_.size(); ++i) {
-      const PlanCosts<Scalar> c = robots_[i]->planner().lastCosts();
+      const PlanCosts<Scalar> c = robots_[i]->lastCosts();
       rows[i] = RobotRow{reports_[i].round, node::toString(reports_[i].mode), c.trp, c.obs, c.mpb,
                          plan_ms_[i]};
       const JointVector<double> q = world_.q(static_cast<int>(i));
@@ -360,7 +365,7 @@ class TeamRun {
   bool hub_down_ = false;
   int restarts_ = 0;
 
-  std::vector<std::unique_ptr<SimRobot<Scalar>>> robots_;
+  std::vector<std::unique_ptr<SimArm<Scalar>>> robots_;
   std::vector<std::unique_ptr<linux_target::UdpTransport>> udp_;
   std::vector<Pending> pending_;
   std::vector<node::CycleReport<Scalar>> reports_;  ///< each robot's last cycle

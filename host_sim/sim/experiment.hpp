@@ -16,10 +16,13 @@
 namespace coop::sim {
 
 struct ExperimentOptions {
+  /// The robots' arms, robot 1 first (teamLayout places them); the paper's two Pandas by default.
+  std::vector<ArmModel> team{ArmModel::kPanda, ArmModel::kPanda};
   ObjectKind object = ObjectKind::kStud;
   bool coordinated = true;
   bool live = false;
-  bool use_float = false;  ///< every robot's firmware (planner, interpolator, PD) in float
+  bool use_float =
+      false;  ///< every robot's firmware (planner, interpolator, PD) in float (Pandas only)
   double period_s = 0.01;  ///< planner cycle [s] (a multiple of the 1 ms physics step)
   double latency_s =
       0.003;  ///< lockstep: a cycle's reference takes effect this long after it starts

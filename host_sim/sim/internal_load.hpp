@@ -8,6 +8,16 @@
 // both reported in the object frame (the paper plots t along X and m_int
 // about Y). The rest of the two wrenches carries the object (its weight and
 // acceleration) and loads nothing.
+//
+// Three or more grasps (our extension, which gives the two formulas above
+// for two): a virtual link between every pair of grasps, tension t_ij
+// pulling grasp j along +e_ij and grasp i along -e_ij; the tensions are the
+// least-squares fit of f_i - F/N (F the grasps' resultant force) by the
+// links' forces, and the internal moment of grasp i is m_i - mean(m). The
+// load reports the tension of largest magnitude and the internal moment of
+// largest norm.
+
+#include <vector>
 
 #include "coop/kinematics/transform.hpp"
 #include "world.hpp"
@@ -21,5 +31,8 @@ struct InternalLoad {
 
 /// w_R_obj: the object frame's orientation in the world.
 InternalLoad internalLoad(const Wrench& hand1, const Wrench& hand2, const Mat3<double>& w_R_obj);
+
+/// Any number (>= 2) of grasps; two give internalLoad(hands[0], hands[1], ...).
+InternalLoad internalLoad(const std::vector<Wrench>& hands, const Mat3<double>& w_R_obj);
 
 }  // namespace coop::sim

@@ -5,13 +5,9 @@
 
 #include <array>
 
-namespace coop::sim {
+#include "link_inertial.hpp"
 
-struct LinkInertial {
-  double mass;                    ///< [kg]
-  std::array<double, 3> com;      ///< centre of mass in the link frame [m]
-  std::array<double, 6> inertia;  ///< about the COM, link frame: Ixx Iyy Izz Ixy Ixz Iyz [kg m^2]
-};
+namespace coop::sim {
 
 /// Links 1..7 (index 0 is link 1).
 inline constexpr std::array<LinkInertial, 7> kPandaLinks{{

@@ -29,8 +29,11 @@ std::vector<Vec3<double>> RunMeter::tubeInHand1(const World& world) const {
 const StepSample& RunMeter::measure(const World& world) {
   StepSample& s = sample_;
   const Transform<double> root = world.objectRoot();
-  if (world.robotCount() == 2)
-    s.load = internalLoad(world.graspWrench(0), world.graspWrench(1), root.R);
+  if (world.robotCount() >= 2) {
+    hands_.clear();
+    for (int r = 0; r < world.robotCount(); ++r) hands_.push_back(world.graspWrench(r));
+    s.load = internalLoad(hands_, root.R);
+  }
   s.contacts = world.stickContacts();
   s.stick = world.stick();
   s.min_stick_distance_m = 1e9;
@@ -69,10 +72,12 @@ const StepSample& RunMeter::measure(const World& world) {
   stats_.final_pose_error_mm = s.pose_error_m * 1e3;
   for (int r = 0; r < world.robotCount(); ++r) {
     const JointVector<double> v = world.qdot(r);
+    const auto i = static_cast<std::size_t>(r);
+    const std::array<double, 7>& limit =
+        qdotMax(i < layout_->models.size() ? layout_->models[i] : ArmModel::kPanda);
     for (int k = 0; k < 7; ++k)
-      stats_.max_joint_speed_ratio =
-          std::max(stats_.max_joint_speed_ratio,
-                   std::abs(v(k)) / PandaModel::kQdotMax[static_cast<std::size_t>(k)]);
+      stats_.max_joint_speed_ratio = std::max(stats_.max_joint_speed_ratio,
+                                              std::abs(v(k)) / limit[static_cast<std::size_t>(k)]);
   }
   return s;
 }

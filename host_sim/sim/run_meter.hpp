@@ -48,6 +48,7 @@ class RunMeter {
   double sum_m2_ = 0.0;
   long samples_ = 0;
   std::vector<double> plan_ms_;
+  std::vector<Wrench> hands_;  ///< this step's grasp wrenches
 };
 
 }  // namespace coop::sim

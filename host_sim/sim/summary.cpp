@@ -24,6 +24,7 @@ std::string summaryJson(const RunInfo& info, const std::vector<RunStats>& runs,
                         const ScalarComparison& scalar) {
   nlohmann::ordered_json j;
   j["routine"] = info.routine;
+  j["team"] = info.team;
   j["object"] = info.object;
   j["hub"] = info.hub;
   j["scalar"] = info.scalar;
@@ -70,9 +71,10 @@ std::string summaryTable(const RunInfo& info, const std::vector<RunStats>& runs,
                          const ScalarComparison& scalar) {
   std::ostringstream s;
   char line[256];
-  std::snprintf(line, sizeof line, "coop-sim: %s, %s, %s hub, %s firmware, planner every %.0f ms\n",
-                info.routine.c_str(), info.object.c_str(), info.hub.c_str(), info.scalar.c_str(),
-                info.period_ms);
+  std::snprintf(line, sizeof line,
+                "coop-sim: %s, team %s, %s, %s hub, %s firmware, planner every %.0f ms\n",
+                info.routine.c_str(), info.team.c_str(), info.object.c_str(), info.hub.c_str(),
+                info.scalar.c_str(), info.period_ms);
   s << line;
   s << "                         peak t [N]  rms t [N]  peak m [Nm]  rms m [Nm]  deform [mm]"
        "  stick [m]  contacts  pose end [mm]  plan med/max [ms]  RTF\n";

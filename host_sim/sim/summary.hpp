@@ -11,6 +11,7 @@ namespace coop::sim {
 
 struct RunInfo {
   std::string routine;  ///< its name (or file)
+  std::string team;     ///< the robots' models, robot 1 first ("panda,iiwa14")
   std::string object;   ///< stud or tube
   std::string hub;      ///< lockstep or live
   std::string scalar;   ///< double or float

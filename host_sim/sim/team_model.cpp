@@ -6,9 +6,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <cmath>
+#include <type_traits>
+
+#include "arm_traits.hpp"
+#include "coop/planner/agreement.hpp"
 #include "coop/planner/paper_setup.hpp"
-#include "coop/planner/params.hpp"
-#include "panda_inertials.hpp"
 
 namespace coop::sim {
 
@@ -70,41 +73,65 @@ Transform<double> dhFixed(const DhRow& row) {
   return T;
 }
 
+template <typename Model>
 void appendArm(std::ostringstream& x, int r, const TeamLayout& layout) {
+  using Traits = ArmTraits<Model>;
   const RobotSetup<double>& robot = layout.robots[static_cast<std::size_t>(r - 1)];
   const std::string n = "r" + std::to_string(r) + "_";
   const char* rgba = r % 2 == 1 ? "0.9 0.9 0.92 1" : "0.85 0.88 0.95 1";
+  if (!std::is_same_v<Model, PandaModel>) rgba = "0.95 0.55 0.15 1";  // KUKA orange
+  const double radius = layout.link_radius * Traits::kLinkRadiusScale;
   x << "<body name=\"" << n << "base\" " << poseAttributes(robot.w_T_b) << ">\n";
-  x << capsule(Vec3<double>::Zero(), dhFixed(PandaModel::kDh[0]).p, layout.link_radius, rgba);
-  for (int k = 1; k <= PandaModel::kDof; ++k) {
+  x << capsule(Vec3<double>::Zero(), dhFixed(Model::kDh[0]).p, radius, rgba);
+  for (int k = 1; k <= Model::kDof; ++k) {
     const auto i = static_cast<std::size_t>(k - 1);
-    x << "<body name=\"" << n << "link" << k << "\" " << poseAttributes(dhFixed(PandaModel::kDh[i]))
+    x << "<body name=\"" << n << "link" << k << "\" " << poseAttributes(dhFixed(Model::kDh[i]))
       << ">\n";
-    x << inertial(kPandaLinks[i], Transform<double>::identity());
+    x << inertial(Traits::kLinks[i], Transform<double>::identity());
     x << "<joint name=\"" << n << "j" << k
-      << "\" type=\"hinge\" axis=\"0 0 1\" limited=\"true\" range=\"" << num(PandaModel::kQMin[i])
-      << " " << num(PandaModel::kQMax[i]) << "\" damping=\"" << num(kJointDamping)
-      << "\" armature=\"" << num(kJointArmature) << "\"/>\n";
-    const Vec3<double> next = k < PandaModel::kDof ? dhFixed(PandaModel::kDh[i + 1]).p
-                                                   : Vec3<double>(0, 0, PandaModel::kFlangeOffset);
-    x << capsule(Vec3<double>::Zero(), next, layout.link_radius * (k <= 4 ? 1.0 : 0.85), rgba);
-    if (k == PandaModel::kElbowFrame) x << "<site name=\"" << n << "elbow\" size=\"0.01\"/>\n";
-    if (k == PandaModel::kWristFrame) x << "<site name=\"" << n << "wrist\" size=\"0.01\"/>\n";
+      << "\" type=\"hinge\" axis=\"0 0 1\" limited=\"true\" range=\"" << num(Model::kQMin[i]) << " "
+      << num(Model::kQMax[i]) << "\" damping=\"" << num(kJointDamping) << "\" armature=\""
+      << num(kJointArmature) << "\"/>\n";
+    const Vec3<double> next =
+        k < Model::kDof ? dhFixed(Model::kDh[i + 1]).p : Vec3<double>(0, 0, Model::kFlangeOffset);
+    x << capsule(Vec3<double>::Zero(), next, radius * (k <= 4 ? 1.0 : 0.85), rgba);
+    if (k == Model::kElbowFrame) x << "<site name=\"" << n << "elbow\" size=\"0.01\"/>\n";
+    if (k == Model::kWristFrame) x << "<site name=\"" << n << "wrist\" size=\"0.01\"/>\n";
   }
   // The hand's body frame is the TCP; its inertial parameters are given in the flange frame.
-  const Transform<double> f7_T_tcp = lastFrameToTcp<double>();
+  const Transform<double> f7_T_tcp = lastFrameToTcp<double, Model>();
   Transform<double> flange_T_tcp = f7_T_tcp;
-  flange_T_tcp.p.z() -= PandaModel::kFlangeOffset;
+  flange_T_tcp.p.z() -= Model::kFlangeOffset;
   x << "<body name=\"" << n << "hand\" " << poseAttributes(f7_T_tcp) << ">\n";
-  x << inertial(kPandaHand, flange_T_tcp);
-  x << capsule(Vec3<double>(0, 0, -PandaModel::kHandOffset), Vec3<double>(0, 0, -0.02),
+  x << inertial(Traits::kHand, flange_T_tcp);
+  x << capsule(Vec3<double>(0, 0, -Model::kHandOffset), Vec3<double>(0, 0, -0.02),
                layout.hand_radius, "0.3 0.3 0.3 1");
   x << "<site name=\"" << n << "tcp\" size=\"0.01\"/>\n";
   x << "<site name=\"" << n << "object\" " << poseAttributes(robot.ee_T_obj)
     << " size=\"0.01\"/>\n";
   x << "</body>\n";
-  for (int k = 0; k < PandaModel::kDof; ++k) x << "</body>\n";
+  for (int k = 0; k < Model::kDof; ++k) x << "</body>\n";
   x << "</body>\n";
+}
+
+ArmModel modelOf(const TeamLayout& layout, std::size_t r) {
+  return r < layout.models.size() ? layout.models[r] : ArmModel::kPanda;
+}
+
+template <typename Model>
+Transform<double> readyTcp() {
+  JointVector<double, Model> q;
+  for (int i = 0; i < Model::kDof; ++i) q(i) = Model::kQReady[static_cast<std::size_t>(i)];
+  KinematicsData<double, Model> kin;
+  forwardKinematics(kin, q);
+  return kin.tcp;
+}
+
+template <typename Model>
+JointVector<double> readyPose() {
+  JointVector<double> q;
+  for (int i = 0; i < Model::kDof; ++i) q(i) = Model::kQReady[static_cast<std::size_t>(i)];
+  return q;
 }
 
 /// The grasp points in the object frame.
@@ -112,13 +139,33 @@ Vec3<double> graspInObject(const TeamLayout& layout, std::size_t r) {
   return layout.robots[r].ee_T_obj.inverse().p;
 }
 
+/// Three or more grasps: one bar of the stud's section and density from the
+/// centre to 0.05 m beyond each grasp (the stud's own margin beyond its
+/// grasps), all in one rigid body.
+void appendStar(std::ostringstream& x, const TeamLayout& layout) {
+  const StudSpec& s = layout.stud;
+  const double kg_per_m = s.mass / s.length;
+  for (std::size_t r = 0; r < layout.robots.size(); ++r) {
+    const Vec3<double> g = graspInObject(layout, r);
+    const Vec3<double> end = g + 0.05 * g.normalized();
+    x << "<geom name=\"stud" << r + 1 << "\" type=\"box\" size=\"" << num(end.norm() / 2) << " "
+      << num(s.width / 2) << " " << num(s.height / 2) << "\" pos=\"" << vec(end / 2) << "\" quat=\""
+      << quat(rotZ<double>(std::atan2(end.y(), end.x()))) << "\" mass=\""
+      << num(kg_per_m * end.norm()) << "\" " << kBodyContact << " rgba=\"0.55 0.57 0.6 1\"/>\n";
+  }
+}
+
 void appendStud(std::ostringstream& x, const TeamLayout& layout) {
   const StudSpec& s = layout.stud;
   x << "<body name=\"object\" " << poseAttributes(layout.w_T_obj) << ">\n";
   x << "<freejoint name=\"object_free\"/>\n";
-  x << "<geom name=\"stud\" type=\"box\" size=\"" << num(s.length / 2) << " " << num(s.width / 2)
-    << " " << num(s.height / 2) << "\" mass=\"" << num(s.mass) << "\" " << kBodyContact
-    << " rgba=\"0.55 0.57 0.6 1\"/>\n";
+  if (layout.robots.size() == 2) {
+    x << "<geom name=\"stud\" type=\"box\" size=\"" << num(s.length / 2) << " " << num(s.width / 2)
+      << " " << num(s.height / 2) << "\" mass=\"" << num(s.mass) << "\" " << kBodyContact
+      << " rgba=\"0.55 0.57 0.6 1\"/>\n";
+  } else {
+    appendStar(x, layout);
+  }
   x << "</body>\n";
 }
 
@@ -197,17 +244,52 @@ const char* toString(ObjectKind kind) {
 }
 
 TeamLayout paperLayout(ObjectKind object) {
+  return teamLayout({ArmModel::kPanda, ArmModel::kPanda}, object);
+}
+
+TeamLayout teamLayout(const std::vector<ArmModel>& team, ObjectKind object) {
+  if (team.size() < 2 || team.size() > kMaxRobots)
+    throw std::invalid_argument("a team has 2 to " + std::to_string(kMaxRobots) + " robots");
   TeamLayout layout;
-  std::array<RobotSetup<double>, 2> robots{};
-  paperTeam<double>(2, robots, layout.w_T_obj);
-  layout.robots.assign(robots.begin(), robots.end());
-  layout.q_start = Params<double>::readyPose();
+  const int count = static_cast<int>(team.size());
+  std::array<RobotSetup<double>, kMaxRobots> pandas{};
+  paperTeam<double>(count, pandas, layout.w_T_obj);
+  layout.robots.assign(pandas.begin(), pandas.begin() + count);
+  layout.models = team;
   layout.object = object;
+  const Transform<double> panda_tcp = readyTcp<PandaModel>();
+  for (std::size_t r = 0; r < team.size(); ++r) {
+    if (team[r] == ArmModel::kPanda) {
+      layout.q_start.push_back(readyPose<PandaModel>());
+      continue;
+    }
+    layout.q_start.push_back(readyPose<Iiwa14Model>());
+    // The same grasp point and facing, the base where this arm's TCP reaches it.
+    RobotSetup<double>& robot = layout.robots[r];
+    const Transform<double> tcp = readyTcp<Iiwa14Model>();
+    const Vec3<double> grasp = robot.w_T_b.act(panda_tcp.p);
+    robot.w_T_b.p = grasp - robot.w_T_b.R * tcp.p;
+    robot.ee_T_obj = (robot.w_T_b * tcp).inverse() * layout.w_T_obj;
+  }
   return layout;
+}
+
+Transform<double> startTcp(const TeamLayout& layout, std::size_t robot) {
+  const JointVector<double>& q = layout.q_start[robot];
+  if (modelOf(layout, robot) == ArmModel::kIiwa14) {
+    KinematicsData<double, Iiwa14Model> kin;
+    forwardKinematics(kin, JointVector<double, Iiwa14Model>(q));
+    return kin.tcp;
+  }
+  KinematicsData<double, PandaModel> kin;
+  forwardKinematics(kin, JointVector<double, PandaModel>(q));
+  return kin.tcp;
 }
 
 std::string teamMjcf(const TeamLayout& layout) {
   if (layout.robots.empty()) throw std::invalid_argument("the team has no robots");
+  if (layout.q_start.size() != layout.robots.size())
+    throw std::invalid_argument("every robot needs its start pose");
   if (layout.object == ObjectKind::kTube && layout.robots.size() != 2)
     throw std::invalid_argument("the elastic tube is held by exactly two robots");
   std::ostringstream x;
@@ -219,7 +301,12 @@ std::string teamMjcf(const TeamLayout& layout) {
     << "<worldbody>\n"
     << "<geom name=\"floor\" type=\"plane\" size=\"3 3 0.1\" contype=\"0\" conaffinity=\"0\" "
        "rgba=\"0.8 0.8 0.75 1\"/>\n";
-  for (std::size_t r = 1; r <= layout.robots.size(); ++r) appendArm(x, static_cast<int>(r), layout);
+  for (std::size_t r = 1; r <= layout.robots.size(); ++r) {
+    if (modelOf(layout, r - 1) == ArmModel::kIiwa14)
+      appendArm<Iiwa14Model>(x, static_cast<int>(r), layout);
+    else
+      appendArm<PandaModel>(x, static_cast<int>(r), layout);
+  }
   if (layout.object == ObjectKind::kStud) appendStud(x, layout);
   if (layout.object == ObjectKind::kTube) appendTube(x, layout);
   x << "<body name=\"stick\" mocap=\"true\" pos=\"0.478 0 2.5\">\n"
@@ -228,12 +315,10 @@ std::string teamMjcf(const TeamLayout& layout) {
     << "\" " << kStickContact << " rgba=\"0.55 0.35 0.15 1\"/>\n"
     << "</body>\n"
     << "</worldbody>\n<equality>\n";
-  KinematicsData<double> kin;
-  forwardKinematics(kin, layout.q_start);
   for (std::size_t r = 0; r < layout.robots.size() && layout.object != ObjectKind::kNone; ++r) {
     Transform<double> w_T_body;
     const std::string body = graspBody(layout, r, w_T_body);
-    const Transform<double> w_T_ee = layout.robots[r].w_T_b * kin.tcp;
+    const Transform<double> w_T_ee = layout.robots[r].w_T_b * startTcp(layout, r);
     const Transform<double> ee_T_body = w_T_ee.inverse() * w_T_body;
     x << "<weld name=\"grasp" << r + 1 << "\" body1=\"r" << r + 1 << "_hand\" body2=\"" << body
       << "\" relpose=\"" << vec(ee_T_body.p) << " " << quat(ee_T_body.R) << "\" solref=\""

@@ -36,7 +36,7 @@ World::World(const std::string& mjcf_path, const TeamLayout& layout) {
       const int j = id(mjOBJ_JOINT, n + "j" + std::to_string(k + 1));
       arm.qpos[static_cast<std::size_t>(k)] = model_->jnt_qposadr[j];
       arm.dof[static_cast<std::size_t>(k)] = model_->jnt_dofadr[j];
-      data_->qpos[model_->jnt_qposadr[j]] = layout.q_start(k);
+      data_->qpos[model_->jnt_qposadr[j]] = layout.q_start.at(r)(k);
     }
     arm.site_elbow = id(mjOBJ_SITE, n + "elbow");
     arm.site_wrist = id(mjOBJ_SITE, n + "wrist");

@@ -27,7 +27,7 @@ struct Wrench {
 class World {
  public:
   /// Loads the MJCF file written from `layout`; throws SimError with
-  /// MuJoCo's message when the model is refused. Arms start at layout.q_start.
+  /// MuJoCo's message when the model is refused. Arm r starts at layout.q_start[r].
   World(const std::string& mjcf_path, const TeamLayout& layout);
   ~World();
   World(const World&) = delete;

@@ -32,6 +32,10 @@ expect ': speed: unknown key' --routine "$work/extra.json"
 printf '{"duration_s": 1, "stick": {"keyframes": [' >"$work/cut.json"
 expect 'not valid JSON' --routine "$work/cut.json"
 expect "--kill-hub-at needs --live" --kill-hub-at 1
+expect '--team: unknown robot model "ur5" (known: panda, iiwa14)' --team panda,ur5
+expect "--team: a team has 2 to 8 robots" --team iiwa14
+expect "the elastic tube is held by exactly two robots" --team panda,panda,iiwa14 --object tube
+expect "the float firmware is built for the Panda only" --team panda,iiwa14 --scalar float
 expect "not expected: extra" extra
 expect "the hub program $work/no-hub is missing" --live --hub "$work/no-hub"
 mkdir "$work/exists"

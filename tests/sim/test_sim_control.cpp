@@ -15,22 +15,23 @@ namespace coop::sim {
 namespace {
 
 struct Arms {
-  TeamLayout layout = paperLayout(ObjectKind::kNone);
+  TeamLayout layout;
   std::string path;
   std::unique_ptr<World> world;
   linux_target::SodiumAuthenticator auth{linux_target::Key{}};
-  std::vector<std::unique_ptr<SimRobot<double>>> robots;
+  std::vector<std::unique_ptr<SimArm<double>>> robots;
 
-  Arms() {
+  explicit Arms(const std::vector<ArmModel>& team = {ArmModel::kPanda, ArmModel::kPanda})
+      : layout(teamLayout(team, ObjectKind::kNone)) {
     path = testing::TempDir() + "/arms" + std::to_string(::getpid()) + ".xml";
     std::ofstream(path) << teamMjcf(layout);
     world = std::make_unique<World>(path, layout);
     for (int r = 0; r < 2; ++r) {
       node::NodeConfig nc;
       nc.robot_id = static_cast<std::uint8_t>(r + 1);
-      robots.push_back(
-          std::make_unique<SimRobot<double>>(nc, auth, layout.robots[static_cast<std::size_t>(r)],
-                                             Params<double>{}, true, layout.q_start, 0.001));
+      const auto i = static_cast<std::size_t>(r);
+      robots.push_back(makeSimArm<double>(team[i], nc, auth, layout.robots[i], true,
+                                          layout.q_start[i], 0.001, [](auto&) {}));
     }
   }
   void step() {
@@ -49,8 +50,7 @@ struct Arms {
   }
 };
 
-TEST(SimControl, EachArmHoldsTheReadyPoseWithinAMillimetreForFiveSeconds) {
-  Arms arms;
+void expectHoldsTheReadyPose(Arms& arms) {
   const Vec3<double> tcp0 = arms.world->tcp(0).p;
   const Vec3<double> tcp1 = arms.world->tcp(1).p;
   double drift = 0.0;
@@ -62,38 +62,64 @@ TEST(SimControl, EachArmHoldsTheReadyPoseWithinAMillimetreForFiveSeconds) {
   EXPECT_LT(drift, 1e-3);
 }
 
-TEST(SimControl, ArmTracksAStepInTheReferenceWithinItsVelocityLimits) {
+TEST(SimControl, EachArmHoldsTheReadyPoseWithinAMillimetreForFiveSeconds) {
   Arms arms;
-  JointVector<double> target = arms.layout.q_start;
+  expectHoldsTheReadyPose(arms);
+}
+
+TEST(SimControl, PandaAndIiwaHoldTheirReadyPosesWithinAMillimetreForFiveSeconds) {
+  Arms arms({ArmModel::kPanda, ArmModel::kIiwa14});
+  expectHoldsTheReadyPose(arms);
+}
+
+/// Robot `which` tracks a step; returns its largest joint speed over its limits.
+double trackStep(Arms& arms, int which, const std::array<double, 7>& qdot_max) {
+  const auto w = static_cast<std::size_t>(which);
+  const auto other = static_cast<std::size_t>(1 - which);
+  JointVector<double> target = arms.layout.q_start[w];
   target(0) += 0.6;
   target(1) += 0.3;
   target(3) -= 0.4;
   target(6) -= 0.8;
-  arms.robots[0]->applyReference(Arms::agreed(), target, 0.01);
+  arms.robots[w]->applyReference(Arms::agreed(), target, 0.01);
   double worst_ratio = 0.0;
   for (int step = 0; step < 3000; ++step) {
     arms.step();
-    const JointVector<double> v = arms.world->qdot(0);
+    const JointVector<double> v = arms.world->qdot(which);
     for (int k = 0; k < 7; ++k)
-      worst_ratio =
-          std::max(worst_ratio, std::abs(v(k)) / PandaModel::kQdotMax[static_cast<std::size_t>(k)]);
+      worst_ratio = std::max(worst_ratio, std::abs(v(k)) / qdot_max[static_cast<std::size_t>(k)]);
   }
+  EXPECT_LT((arms.world->q(which) - target).cwiseAbs().maxCoeff(), 5e-3);
+  // The other arm did not move.
+  EXPECT_LT(
+      (arms.world->q(static_cast<int>(other)) - arms.layout.q_start[other]).cwiseAbs().maxCoeff(),
+      1e-3);
+  return worst_ratio;
+}
+
+TEST(SimControl, ArmTracksAStepInTheReferenceWithinItsVelocityLimits) {
+  Arms arms;
+  const double worst_ratio = trackStep(arms, 0, PandaModel::kQdotMax);
   EXPECT_LE(worst_ratio, 1.0);
   EXPECT_GT(worst_ratio, 0.5);  // it did move fast: the limit was the bound, not the gains
-  EXPECT_LT((arms.world->q(0) - target).cwiseAbs().maxCoeff(), 5e-3);
-  // The other arm did not move.
-  EXPECT_LT((arms.world->q(1) - arms.layout.q_start).cwiseAbs().maxCoeff(), 1e-3);
+}
+
+TEST(SimControl, IiwaTracksAStepInTheReferenceWithinItsVelocityLimits) {
+  Arms arms({ArmModel::kPanda, ArmModel::kIiwa14});
+  const double worst_ratio = trackStep(arms, 1, Iiwa14Model::kQdotMax);
+  EXPECT_LE(worst_ratio, 1.0);
+  EXPECT_GT(worst_ratio, 0.5);
 }
 
 TEST(SimControl, WaitingCycleHoldsTheSetPointInsteadOfTheMeasuredPose) {
   Arms arms;
   node::CycleReport<double> waiting;
   waiting.mode = node::CycleMode::kWaiting;
-  JointVector<double> elsewhere = arms.layout.q_start;
+  JointVector<double> elsewhere = arms.layout.q_start[0];
   elsewhere(0) += 0.2;
   arms.robots[0]->applyReference(waiting, elsewhere, 0.01);
   for (int step = 0; step < 200; ++step) arms.step();
-  EXPECT_LT((arms.world->q(0) - arms.layout.q_start).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_LT((arms.world->q(0) - arms.layout.q_start[0]).cwiseAbs().maxCoeff(), 1e-3);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // 1's wrist, then taken away): what coordination does to the object.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -24,8 +25,10 @@ std::string freshDir(const std::string& name) {
 }
 
 RunResult runShort(ObjectKind object, bool coordinated, const std::string& dir,
-                   bool use_float = false) {
+                   bool use_float = false,
+                   const std::vector<ArmModel>& team = {ArmModel::kPanda, ArmModel::kPanda}) {
   ExperimentOptions o;
+  o.team = team;
   o.object = object;
   o.coordinated = coordinated;
   o.use_float = use_float;
@@ -49,10 +52,14 @@ void print(const RunStats& s) {
       s.cycles_late, s.cycles_holding, s.cycles_waiting);
 }
 
-TEST(SimExperiment, CoordinationKeepsTheStudsInternalLoadUnderATenthWithoutContact) {
-  const std::string dir = freshDir("stud");
-  const RunStats off = runShort(ObjectKind::kStud, false, dir).stats;
-  const RunStats on = runShort(ObjectKind::kStud, true, dir).stats;
+void expectCoordinationKeepsTheStudsLoadUnderATenth(const std::vector<ArmModel>& team,
+                                                    const std::string& name) {
+  const std::string dir = freshDir(name);
+  const auto t0 = std::chrono::steady_clock::now();
+  const RunStats off = runShort(ObjectKind::kStud, false, dir, false, team).stats;
+  const RunStats on = runShort(ObjectKind::kStud, true, dir, false, team).stats;
+  std::printf("team %s (%.1f s for both runs)\n", teamName(team).c_str(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   print(off);
   print(on);
   // The uncoordinated arms pull the stud apart (or squeeze it) while one avoids the stick.
@@ -68,6 +75,14 @@ TEST(SimExperiment, CoordinationKeepsTheStudsInternalLoadUnderATenthWithoutConta
   // After the stick has left, the object is back at its transport reference.
   EXPECT_LT(on.final_pose_error_mm, 1.0);
   EXPECT_LE(on.max_joint_speed_ratio, 1.0);
+}
+
+TEST(SimExperiment, CoordinationKeepsTheStudsInternalLoadUnderATenthWithoutContact) {
+  expectCoordinationKeepsTheStudsLoadUnderATenth({ArmModel::kPanda, ArmModel::kPanda}, "stud");
+}
+
+TEST(SimExperiment, MixedTeamPandaAndIiwaKeepsTheStudsLoadUnderATenthWithoutContact) {
+  expectCoordinationKeepsTheStudsLoadUnderATenth({ArmModel::kPanda, ArmModel::kIiwa14}, "mixed2");
 }
 
 TEST(SimExperiment, CoordinationKeepsTheTubesDeformationUnderATenth) {
