@@ -36,12 +36,18 @@ struct ArmTraits<Iiwa14Model> {
   static constexpr const LinkInertial& kHand = kIiwa14Gripper;
   /// KUKA's data sheet, LBR iiwa 14 R820, maximum torques A1..A7 [Nm].
   static constexpr std::array<double, 7> kTauMax{320, 320, 176, 176, 110, 40, 40};
-  /// KUKA's joint impedance is set by the user (up to 5000 Nm/rad per axis).
-  /// Our first choice: the Panda's example gains, scaled up for the iiwa's
-  /// heavier links (checked by the step and hold tests in
-  /// tests/sim/test_sim_control.cpp).
-  static constexpr std::array<double, 7> kKp{1500, 1500, 1500, 1500, 500, 300, 100};
-  static constexpr std::array<double, 7> kKd{125, 125, 125, 125, 60, 50, 30};
+  /// KUKA's joint impedance (stiffness, damping) is set by the user.
+  /// Our choice: the Panda's example gains scaled by the ratio of the two
+  /// arms' joint-space inertias at their q_mpb (the diagonal of MuJoCo's
+  /// mass matrix of the generated models, armature included: Panda 0.63,
+  /// 1.65, 1.09, 1.06, 0.144, 0.154, 0.107; iiwa 1.65, 3.03, 0.74, 0.80,
+  /// 0.148, 0.142, 0.102 kg m^2), stiffness and damping alike, so that both
+  /// arms track with the same bandwidth sqrt(k/I) and damping ratio (a team's
+  /// arms must lag their references alike): A1 x2.5, A2 x1.8; A3..A7 within
+  /// 30 % of the Panda's inertias keep the Panda's gains (the step and hold
+  /// tests in tests/sim/test_sim_control.cpp).
+  static constexpr std::array<double, 7> kKp{1500, 1100, 600, 600, 250, 150, 50};
+  static constexpr std::array<double, 7> kKd{125, 90, 50, 50, 30, 25, 15};
   static constexpr double kLinkRadiusScale = 7.0 / 6.0;  ///< 0.07 m upper arm
 };
 
