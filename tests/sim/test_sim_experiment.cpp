@@ -85,6 +85,11 @@ TEST(SimExperiment, MixedTeamPandaAndIiwaKeepsTheStudsLoadUnderATenthWithoutCont
   expectCoordinationKeepsTheStudsLoadUnderATenth({ArmModel::kPanda, ArmModel::kIiwa14}, "mixed2");
 }
 
+TEST(SimExperiment, MixedTeamOfTwoPandasAndAnIiwaKeepsTheLoadUnderATenthWithoutContact) {
+  expectCoordinationKeepsTheStudsLoadUnderATenth(
+      {ArmModel::kPanda, ArmModel::kPanda, ArmModel::kIiwa14}, "mixed3");
+}
+
 TEST(SimExperiment, CoordinationKeepsTheTubesDeformationUnderATenth) {
   const std::string dir = freshDir("tube");
   const RunStats off = runShort(ObjectKind::kTube, false, dir).stats;
