@@ -94,6 +94,9 @@ def main(run):
     # Stick figures.
     times = hold_times(routine)[:4] or [routine["duration_s"] / 2]
     bases = summary.get("bases", [[0, 0, 0], [0.956, 0, 0]])
+    # The shoulder (DH frame 1) above each base: the model's first d.
+    shoulder = {"panda": 0.333, "iiwa14": 0.36}
+    team = summary.get("team", "panda,panda").split(",")
     fig, ax = plt.subplots(len(modes), len(times), figsize=(3.2 * len(times), 3.0 * len(modes)), squeeze=False)
     for i, m in enumerate(modes):
         d = runs[m]
@@ -104,8 +107,9 @@ def main(run):
             for n, r in enumerate(robots):
                 b = bases[n]
                 xs = [b[0], b[0], d[r + "_elbow_x"][k], d[r + "_wrist_x"][k], d[r + "_tcp_x"][k]]
-                zs = [b[2], b[2] + 0.333, d[r + "_elbow_z"][k], d[r + "_wrist_z"][k], d[r + "_tcp_z"][k]]
-                a.plot(xs, zs, "-o", color="tab:blue" if n == 0 else "tab:purple", ms=3, lw=2)
+                up = shoulder.get(team[n] if n < len(team) else "panda", 0.333)
+                zs = [b[2], b[2] + up, d[r + "_elbow_z"][k], d[r + "_wrist_z"][k], d[r + "_tcp_z"][k]]
+                a.plot(xs, zs, "-o", color=["tab:blue", "tab:purple", "tab:green"][n % 3], ms=3, lw=2)
                 tcps.append((xs[-1], zs[-1]))
             if len(tcps) == 2:
                 a.plot([tcps[0][0], tcps[1][0]], [tcps[0][1], tcps[1][1]], color="tab:orange", lw=4)
