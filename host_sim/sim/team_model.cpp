@@ -2,11 +2,10 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
-
-#include <cmath>
 #include <type_traits>
 
 #include "arm_traits.hpp"
