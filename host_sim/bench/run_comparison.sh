@@ -86,7 +86,7 @@ for s, acc in rep["accuracy"].items():
     L.append(f"| coop LocalOptim, 5 s horizon (the default) | {fmt(c5)} | {ratio(c5, c4)} | {acc['coop5_to_fixed']:.1e} | 500 |")
     L.append(f"| coop LocalOptim, {h:.0f} s horizon (first to reach 1e-4) | {fmt(c4)} | 1.0x | < 1e-4 | {int(h * 100)} |")
     cf = us(f"coop_local/fast/{s}")
-    L.append(f"| coop LocalOptim, fast solver | {fmt(cf)} | {ratio(cf, c4)} | {acc['fast_to_fixed']:.1e} | cap 20 iterations |")
+    L.append(f"| coop LocalOptim, fast solver | {fmt(cf)} | {ratio(cf, c4)} | {acc['fast_to_fixed']:.1e} | cap 30 iterations |")
     for name, n in acc["nlopt"].items():
         t = us(f"optimum_nlopt_{name}/double/{s}")
         reached = "" if n["reached"] else " (not reached)"

@@ -28,6 +28,7 @@ endif()
 coop_add_test(test_smooth_law test_smooth_law.cpp LIBS coop::planner)
 coop_add_test(test_potential_hessian test_potential_hessian.cpp LIBS coop::planner)
 coop_add_test(test_fast_solver test_fast_solver.cpp LIBS coop::planner)
+coop_add_test(test_newton_accuracy test_newton_accuracy.cpp LIBS coop::planner)
 
 # The fast solver's worst-case instruction count, printed by callgrind (Release only:
 # the count is meaningless in a sanitizer build).

@@ -27,8 +27,8 @@
 //  2. Per iteration, at q on the curve: the least-squares multiplier
 //     lambda = -(J J^T)^-1 J Theta, the curve's unit tangent z (null vector of
 //     J), the slope g = dP/ds = -z^T Theta and the curvature c = z^T W z of
-//     the Lagrangian along z (W = -d(Theta + J^T lambda)/dq, central
-//     differences along z: the second derivative of P along the curve). The
+//     the Lagrangian along z (W = -d(Theta + J^T lambda)/dq at fixed lambda,
+//     exactly: potential_hessian.hpp and the Jacobian derivative of J_obj). The
 //     step s z is the 1-D Newton step -g / c, or a full trust-region step
 //     downhill where c <= 0, at most kFastGroupTrustRegion rad per joint.
 //  3. Line search: trial points at fractions fastGroupFraction of the step,
@@ -60,8 +60,9 @@
 // of its limit, stops 0.65 rad away with |qdot| = 0.085, which last_qdot
 // reports.
 //
-// Cost: the approach steps, then params.fast_iterations iterations that each
-// evaluate the same terms (the system at q, two difference points, every
+// Cost: the approach steps, then min(params.fast_iterations,
+// kFastGroupIterations) iterations that each evaluate the same terms (the
+// system and its exact Hessian at q, every
 // trial with its restoration), unless early_exit_qdot > 0 stops them, and the
 // polish steps where that result is damped; or, on the damped path, the
 // approach steps twice and kFastGroupDampedIterations polish steps.
@@ -69,6 +70,8 @@
 // Results: convergence.steps = iterations whose start was not stationary (KKT
 // residual above fastTolerance (1 + |Theta|)), last_qdot = |qdot| of Alg. 2's
 // step at the result with the original parameters.
+
+#include <Eigen/LU>
 
 #include "coop/planner/fast_solver.hpp"
 #include "coop/planner/planner_step.hpp"
@@ -80,6 +83,10 @@ namespace coop::detail {
 inline constexpr int kFastGroupApproachSteps = 20;
 template <typename Scalar>
 inline constexpr Scalar kFastGroupApproachDt = Scalar(0.05);
+/// Newton iterations along the constraint: at most this many (and at most
+/// params.fast_iterations). Measured: at most 8 until stationary on 200
+/// random robots and 6 on the 12 paper cases (CONVERGENCE.md); 1.5x that.
+inline constexpr int kFastGroupIterations = 12;
 /// Gauss-Newton steps from there onto the constraint before the first iteration.
 inline constexpr int kFastGroupProjections = 6;
 /// Gauss-Newton steps that put every trial point back onto the constraint.
@@ -108,10 +115,10 @@ constexpr Scalar fastPolishFraction(int k) {
   return k == 0 ? Scalar(1) : k == 1 ? Scalar(0.5) : Scalar(0.25);
 }
 
-/// Central-difference step along the unit tangent [rad].
+/// Forward-difference step of the polish's Jacobian of qdot [rad].
 template <typename Scalar>
-Scalar fastCentralStep() {
-  return std::cbrt(std::numeric_limits<Scalar>::epsilon());
+Scalar fastDifferenceStep() {
+  return std::sqrt(std::numeric_limits<Scalar>::epsilon());
 }
 
 /// `iterations` Gauss-Newton steps q += J^T (J J^T)^-1 x~(T_obj_d, T_obj(q)),
@@ -211,7 +218,6 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   const Params<Scalar, Model> pe = gainWeightedParams(params);
   prepare(pe, robot, w_obstacles, ws);
   const Transform<Scalar> b_T_obj_d = robot.w_T_b.inverse() * w_T_obj_d;
-  const Scalar h = fastCentralStep<Scalar>();
   const Scalar eps = std::numeric_limits<Scalar>::epsilon();
   const Vec6<Scalar> no_lambda = Vec6<Scalar>::Zero();
   GroupResult<Scalar, Model> result;
@@ -238,7 +244,8 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   const bool damped_path = approach(true) > Scalar(0);
   if (damped_path) (void)approach(false);
   prepare(pe, robot, w_obstacles, ws);
-  const int newton_iterations = damped_path ? 0 : params.fast_iterations;
+  const int newton_iterations =
+      damped_path ? 0 : std::min(params.fast_iterations, kFastGroupIterations);
   if (!damped_path) {
     result.clamped =
         restoreConstraint(robot, ws, b_T_obj_d, kFastGroupProjections, q) || result.clamped;
@@ -281,15 +288,16 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
 
     // Slope and curvature of P along the curve.
     const Scalar slope = -z.dot(theta);
-    const auto active = ws.was_active;
-    const Joints q_plus = q + h * z;
-    (void)groupResidual(robot, pe, params, ws, q_plus, lambda, b_T_obj_d, scratch_switches, F);
-    const Joints f_plus = F.template head<kDof>();
-    const Joints q_minus = q - h * z;
-    (void)groupResidual(robot, pe, params, ws, q_minus, lambda, b_T_obj_d, scratch_switches, F);
-    const Joints f_minus = F.template head<kDof>();
-    ws.was_active = active;
-    const Scalar curvature = -z.dot(f_plus - f_minus) / (Scalar(2) * h);
+    // The Lagrangian's Hessian at fixed lambda, -d(Theta + J^T lambda)/dq,
+    // exactly (potential_hessian.hpp, jacobian_derivative.hpp).
+    JointMatrix<Scalar, Model> W;
+    groupHessian(pe, ws, q, W);
+    JointMatrix<Scalar, Model> C;
+    contractedJacobianDerivative(ws.kin, kDof, ws.b_T_obj.p,
+                                 Vec3<Scalar>(lambda.template head<3>()),
+                                 Vec3<Scalar>(lambda.template tail<3>()), C);
+    W -= C;
+    const Scalar curvature = z.dot(W * z);
 
     const Scalar s_max = kFastGroupTrustRegion<Scalar> /
                          std::max(z.cwiseAbs().maxCoeff(), std::numeric_limits<Scalar>::min());

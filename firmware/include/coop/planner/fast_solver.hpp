@@ -8,17 +8,29 @@
 // b = -grad P for the potential
 //   P(q) = 1/2 x~^T W1 K_trp x~ + sum_pairs c Phi(|d|) + 1/2 e^T W3 K_mpb e + P_lim(q),
 // e = q - q_mpb, c = W_obs K_obs (a scalar), Phi' (r) = -h((r_obs - r) / band) r,
-// so the stable stationary points are P's local minima. Each iteration takes
-// the Newton step on b = 0 (Jacobian of b by forward differences, LU) and, as
-// fallback, the Gauss-Newton step A_e^-1 b (A_e = A with every weight times its
-// gain, the Gauss-Newton matrix of P), and keeps the first trial step length
-// that decreases P enough (Armijo); trial points are clamped to the position limits.
+// so the stable stationary points are P's local minima. Each iteration:
+//  - the exact Hessian H = -db/dq (potential_hessian.hpp) and the Newton step
+//    H^-1 b, where H is not positive definite with H's pivots made positive
+//    (modified_newton.hpp: a descent step that turns away from saddles); in
+//    the iteration after one that took no trial, the Gauss-Newton step A_e^-1 b
+//    instead (A_e = A with every weight times its gain, the Gauss-Newton
+//    matrix of P: always SPD);
+//  - the step bounded by a trust region (at most kFastTrustRegion rad per
+//    joint, divided by kFastRadiusShrink after an iteration that took no
+//    trial, doubled back after one that did), so that no step jumps far from
+//    where the Euler flow is heading;
+//  - trial points at increasing fractions of the step, clamped to the position
+//    limits: the longest that decreases P enough (Armijo) while P has been
+//    falling along the trials before it (a rise marks a hump of P the flow
+//    would not cross).
+// Measured on 200 random robots (test_newton_accuracy, CONVERGENCE.md): 199
+// land on the point where a long Euler run settles, to 1e-8 rad.
 //
 // GroupOptim: fast_group_solver.hpp (Newton steps along the constraint of
 // Eq. 11). groupResidual below is its KKT residual, shared with the tests.
 //
-// Cost (LocalOptim): every iteration evaluates the same terms (1 + kDof
-// finite-difference evaluations, a fixed set of trial points), params.fast_iterations times,
+// Cost (LocalOptim): every iteration evaluates the same terms (the system, its
+// Hessian, kFastTrials trial points), params.fast_iterations times,
 // so the instruction count does not depend on the input unless early_exit_qdot
 // > 0 stops it (then at the first iterate whose residual |b| or |F| is below it).
 // Results: convergence.steps = iterations whose starting residual was above
@@ -26,25 +38,30 @@
 // result) or |qdot| of the coordinated step (GroupOptim). The integrated costs
 // (PlanCosts) are those of a zero-length horizon: zero.
 
-#include <Eigen/LU>
-
+#include "coop/planner/modified_newton.hpp"
 #include "coop/planner/planner_step.hpp"
+#include "coop/planner/potential_hessian.hpp"
 
 namespace coop::detail {
 
 /// Number of trial step lengths per direction in the line search.
 inline constexpr int kFastTrials = 4;
 
+/// Trial fractions of a step, increasing (the line search walks out along the
+/// step and stops trusting it at the first rise of P).
 template <typename Scalar>
 constexpr Scalar fastTrialLength(int k) {
-  return k == 0 ? Scalar(1) : k == 1 ? Scalar(0.5) : k == 2 ? Scalar(0.25) : Scalar(0.1);
+  return k == 0 ? Scalar(0.1) : k == 1 ? Scalar(0.25) : k == 2 ? Scalar(0.5) : Scalar(1);
 }
 
-/// Forward-difference step for Jacobians of the residual [rad].
+/// Longest joint move of one LocalOptim step [rad]: the trust region's
+/// radius at the start and its largest value. An iteration that takes no
+/// trial divides it by kFastRadiusShrink for the next; one that takes a trial
+/// doubles it (up to the largest).
 template <typename Scalar>
-Scalar fastDifferenceStep() {
-  return std::sqrt(std::numeric_limits<Scalar>::epsilon());
-}
+inline constexpr Scalar kFastTrustRegion = Scalar(0.25);
+template <typename Scalar>
+inline constexpr Scalar kFastRadiusShrink = Scalar(8);
 
 /// Residual below which an iterate counts as stationary (relative to 1).
 template <typename Scalar>
@@ -147,11 +164,13 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   const Params<Scalar, Model> pe = gainWeightedParams(params);
   prepare(pe, robot, w_obstacles, ws);
   const Transform<Scalar> b_T_goal = robot.w_T_b.inverse() * w_T_goal;
-  const Scalar h = fastDifferenceStep<Scalar>();
   const Scalar eps = std::numeric_limits<Scalar>::epsilon();
   LocalResult<Scalar, Model> result;
   Joints q = q_now.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
   int scratch_switches = 0;
+  Scalar P = potential(robot, pe, ws, q, b_T_goal, 0, true);
+  Scalar radius = kFastTrustRegion<Scalar>;
+  bool use_newton = true;
   int it = 0;
   for (; it < params.fast_iterations; ++it) {
     (void)localSystem(robot, pe, ws, q, b_T_goal, result.convergence.switches);
@@ -162,41 +181,55 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     result.convergence.steps += residual > fastTolerance<Scalar>() ? 1 : 0;
     if (params.early_exit_qdot > Scalar(0) && residual < params.early_exit_qdot) break;
 
-    // -db/dq by forward differences (the Hessian of P); the switch memory is
-    // kept for the iterates.
-    const auto active = ws.was_active;
+    // -db/dq exactly (the Hessian of P, potential_hessian.hpp), and the
+    // Newton step on it, modified where H is not positive definite
+    // (modified_newton.hpp) so that it always descends on P; the Gauss-Newton
+    // step (A_e is SPD) is the fallback trial direction.
     MatJ H;
-    for (int i = 0; i < kDof; ++i) {
-      Joints qi = q;
-      qi(i) += h;
-      (void)localSystem(robot, pe, ws, qi, b_T_goal, scratch_switches);
-      H.col(i) = (b0 - ws.b) / h;
-    }
-    ws.was_active = active;
-    const Joints d_newton = Eigen::PartialPivLU<MatJ>(H).solve(b0);
+    localHessian(pe, ws, q, b_T_goal, H);
+    bool modified = false;
+    const Joints d_newton = modifiedNewtonSolve<Scalar, kDof>(H, b0, modified);
     ws.chol.compute(A_e);
     const Joints d_gauss = ws.chol.solve(b0);
-    // Newton only where it descends on P (grad P = -b).
-    const bool newton_descends = d_newton.allFinite() && b0.dot(d_newton) > Scalar(0);
 
-    const Scalar P0 = potential(robot, pe, ws, q, b_T_goal, 0, true);
-    const Scalar slack = Scalar(16) * eps * std::max(Scalar(1), std::abs(P0));
+    // The step (Newton, or Gauss-Newton in the iteration after one that
+    // took no trial) bounded to the trust region, then walked out along its
+    // trial fractions: the longest that decreases P enough (Armijo) is taken,
+    // but only while P has been falling along the trials seen so far: a rise
+    // marks a hump of P that the Euler flow would not cross. Near the minimum
+    // the predicted decrease drowns in P's rounding: there the full
+    // (unmodified) Newton step is taken, too short to pass a hump.
+    const Joints& direction = use_newton && d_newton.allFinite() ? d_newton : d_gauss;
+    const Scalar longest = direction.cwiseAbs().maxCoeff();
+    const Joints step = longest > radius ? Joints((radius / longest) * direction) : direction;
+    const bool newton = use_newton && d_newton.allFinite();
+    const Scalar slack = Scalar(16) * eps * std::max(Scalar(1), std::abs(P));
+    const bool resolved = b0.dot(step) > Scalar(100) * slack;
     Joints next = q;
+    Scalar next_P = P;
     bool found = false;
-    for (int k = 0; k < 2 * kFastTrials; ++k) {
-      const bool newton = k < kFastTrials;
-      const Joints& d = newton ? d_newton : d_gauss;
-      const Scalar alpha = fastTrialLength<Scalar>(k % kFastTrials);
-      const Joints trial = (q + alpha * d).cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+    Scalar previous = P;
+    bool falling = true;
+    for (int k = 0; k < kFastTrials; ++k) {
+      const Scalar alpha = fastTrialLength<Scalar>(k);
+      const Joints free = q + alpha * step;
+      const Joints trial = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
       const Scalar Pt = potential(robot, pe, ws, trial, b_T_goal, 0, true);
-      const bool ok = !found && (!newton || newton_descends) && std::isfinite(Pt) &&
-                      Pt <= P0 - Scalar(1e-4) * b0.dot(trial - q) + slack;
+      falling = falling && std::isfinite(Pt) && Pt <= previous + slack;
+      const bool descends = falling && Pt <= P - Scalar(1e-4) * b0.dot(trial - q) + slack;
+      const bool polish = newton && !modified && !resolved && k + 1 == kFastTrials;
+      const bool ok = trial.allFinite() && std::isfinite(Pt) && (descends || polish);
       next = ok ? trial : next;
-      result.clamped =
-          result.clamped || (ok && (trial - (q + alpha * d)).cwiseAbs().maxCoeff() > Scalar(0));
+      next_P = ok ? Pt : next_P;
+      result.clamped = result.clamped || (ok && (trial - free).cwiseAbs().maxCoeff() > Scalar(0));
       found = found || ok;
+      previous = Pt;
     }
+    use_newton = found;
+    P = next_P;
     q = next;
+    radius = found ? std::min(Scalar(2) * radius, kFastTrustRegion<Scalar>)
+                   : radius / kFastRadiusShrink<Scalar>;
   }
   // The Euler step at the result, with the original parameters: how far the
   // paper's loop would still move from here.

@@ -49,9 +49,11 @@ struct Params {
   Scalar obstacle_band = Scalar(0.05);  ///< smooth law's ramp width [m]
 
   Solver solver = Solver::kEuler;
-  /// Iterations of the fast solver (each: one Newton step with a line search),
-  /// 1..kMaxFastIterations; it always runs all of them unless early_exit_qdot > 0.
-  int fast_iterations = 20;
+  /// Iterations of the fast LocalOptim (each: one Newton step with a line
+  /// search), 1..kMaxFastIterations; it always runs all of them unless
+  /// early_exit_qdot > 0. GroupOptim runs at most kFastGroupIterations of them.
+  /// Measured: at most 24 until stationary on 200 random robots (CONVERGENCE.md).
+  int fast_iterations = 30;
 
   /// Joint-limit term (beyond the paper): inside `limit_margin` of a limit the
   /// joint is pulled back to the margin's edge with K_lim, weighted by

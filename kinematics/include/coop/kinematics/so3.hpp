@@ -46,13 +46,15 @@ Vec3<Scalar> logSO3(const Mat3<Scalar>& R) {
                        Scalar(0.5) * (R(1, 0) - R(0, 1)));
   const Scalar s = v.norm();
   const Scalar c = Scalar(0.5) * (R.trace() - Scalar(1));
-  const Scalar theta = std::atan2(s, c);
   if (c > Scalar(0)) {
-    // theta < pi/2: theta / sin(theta) is well conditioned; series near 0.
+    // theta < pi/2: theta / sin(theta) is well conditioned; series near 0,
+    // where atan2 is not called at all (libm's atan2 of a tiny ratio takes a
+    // data-dependent path: 14 k instructions of variation per GroupOptim call).
     const Scalar small = std::is_same<Scalar, float>::value ? Scalar(1e-3) : Scalar(1e-5);
-    const Scalar scale = s < small ? Scalar(1) + s * s / Scalar(6) : theta / s;
-    return scale * v;
+    if (s < small) return (Scalar(1) + s * s / Scalar(6)) * v;
+    return (std::atan2(s, c) / s) * v;
   }
+  const Scalar theta = std::atan2(s, c);
   // theta >= pi/2: axis a from a a^T = (sym(R) - c I) / (1 - c), largest diagonal.
   const Mat3<Scalar> B =
       (Scalar(0.5) * (R + R.transpose()) - c * Mat3<Scalar>::Identity()) / (Scalar(1) - c);

@@ -1,0 +1,157 @@
+// The fast solver lands where the Euler loop from the same start settles, not
+// on just any stationary point: on 100 random two-arm scenarios (the paper's
+// team, starts within +-0.1 rad of the ready pose, the goal moved by up to
+// 5 cm and 0.1 rad, one point obstacle 0.12-0.27 m from a random POI), wherever
+// a long Euler run (up to 200 s, early exit at |qdot| < 1e-10) has converged
+// (|qdot| < 1e-9), LocalOptim and GroupOptim agree with it to 1e-8 rad (all
+// but one LocalOptim robot, see the end of the test). Prints
+// the iteration counts the caps are chosen from (CONVERGENCE.md).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "coop/planner.hpp"
+
+namespace coop {
+namespace {
+
+struct Scenario {
+  std::array<RobotSetup<double>, kMaxRobots> robots{};
+  Transform<double> goal;
+  std::array<JointVector<double>, 2> q0;
+  ObstacleSet<double> obstacles;
+};
+
+std::vector<Scenario> randomScenarios(int count, unsigned seed) {
+  std::vector<Scenario> out;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  static const Poi pois[] = {Poi::kGripper, Poi::kWrist, Poi::kElbow};
+  for (int n = 0; n < count; ++n) {
+    Scenario s;
+    paperTeam<double>(2, s.robots, s.goal);
+    s.goal.p += Vec3<double>(0.05 * u(rng), 0.05 * u(rng), 0.05 * u(rng));
+    s.goal.R = expSO3(Vec3<double>(0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng))) * s.goal.R;
+    for (int r = 0; r < 2; ++r) {
+      s.q0[std::size_t(r)] = Params<double>::readyPose();
+      for (int i = 0; i < 7; ++i) s.q0[std::size_t(r)](i) += 0.1 * u(rng);
+    }
+    const int robot = u(rng) > 0 ? 1 : 0;
+    const Poi poi = pois[std::size_t(std::min(2.0, 1.5 * (u(rng) + 1.0)))];
+    Vec3<double> dir(u(rng), u(rng), u(rng));
+    dir.normalize();
+    KinematicsData<double> kin;
+    forwardKinematics(kin, s.q0[std::size_t(robot)]);
+    const RobotSetup<double>& setup = s.robots[std::size_t(robot)];
+    const Vec3<double> at = setup.w_T_b.act(poiPosition(kin, setup.ee_T_obj, poi));
+    EXPECT_EQ(
+        s.obstacles.push(Obstacle<double>::point(at + (0.12 + 0.15 * (u(rng) + 1.0) / 2.0) * dir)),
+        Status::kOk);
+    out.push_back(s);
+  }
+  return out;
+}
+
+Params<double> smooth(Solver solver) {
+  Params<double> p;
+  p.obstacle_law = ObstacleLaw::kSmooth;
+  p.solver = solver;
+  return p;
+}
+
+Params<double> longEuler() {
+  Params<double> p = smooth(Solver::kEuler);
+  p.T_itr = 200.0;
+  p.early_exit_qdot = 1e-10;
+  return p;
+}
+
+constexpr double kConverged = 1e-9;
+constexpr double kAgreement = 1e-8;
+
+void printCounts(const char* what, std::vector<int> counts) {
+  std::sort(counts.begin(), counts.end());
+  if (counts.empty()) return;
+  std::printf(
+      "%s iterations until stationary: median %d, 99th percentile %d, max %d (%zu robots)\n", what,
+      counts[counts.size() / 2], counts[counts.size() * 99 / 100], counts.back(), counts.size());
+}
+
+TEST(NewtonAccuracy, LocalAndGroupOptimLandWhereTheLongEulerRunSettles) {
+  const std::vector<Scenario> scenarios = randomScenarios(100, 1);
+  const Params<double> fast = smooth(Solver::kFast);
+  const Params<double> euler = longEuler();
+  PlannerWorkspace<double> ws;
+  int local_compared = 0;
+  int local_off = 0;
+  int group_compared = 0;
+  double local_worst = 0.0;
+  double group_worst = 0.0;
+  std::vector<int> local_counts;
+  std::vector<int> group_counts;
+  int n = 0;
+  for (const Scenario& s : scenarios) {
+    PoseSet<double, kMaxRobots> proposals;
+    std::array<LocalResult<double>, 2> e;
+    for (int r = 0; r < 2; ++r) {
+      const auto k = std::size_t(r);
+      SCOPED_TRACE("scenario " + std::to_string(n) + " robot " + std::to_string(r + 1));
+      LocalResult<double> f;
+      ASSERT_EQ(localOptim(s.robots[k], fast, ws, s.q0[k], s.goal, s.obstacles, f), Status::kOk);
+      ASSERT_EQ(localOptim(s.robots[k], euler, ws, s.q0[k], s.goal, s.obstacles, e[k]),
+                Status::kOk);
+      local_counts.push_back(f.convergence.steps);
+      if (e[k].convergence.last_qdot < kConverged) {
+        const double d = (f.q_d0 - e[k].q_d0).cwiseAbs().maxCoeff();
+        if (d >= kAgreement) {
+          // Another stationary point (or none reached): reported, and counted.
+          std::printf(
+              "LocalOptim scenario %d robot %d: %.3g rad from the Euler point "
+              "(fast: last |qdot| %.3g, %d iterations)\n",
+              n, r + 1, d, f.convergence.last_qdot, f.convergence.steps);
+          ++local_off;
+        }
+        local_worst = std::max(local_worst, d);
+        ++local_compared;
+      }
+      ASSERT_EQ(proposals.push(e[k].w_T_obj_d0), Status::kOk);
+    }
+    Transform<double> agreed;
+    ASSERT_EQ(agreeOnObjectPose(proposals, agreed), Status::kOk);
+    for (int r = 0; r < 2; ++r) {
+      const auto k = std::size_t(r);
+      SCOPED_TRACE("scenario " + std::to_string(n) + " robot " + std::to_string(r + 1));
+      GroupResult<double> f;
+      GroupResult<double> g;
+      ASSERT_EQ(groupOptim(s.robots[k], fast, ws, s.q0[k], agreed, s.obstacles, f), Status::kOk);
+      ASSERT_EQ(groupOptim(s.robots[k], euler, ws, s.q0[k], agreed, s.obstacles, g), Status::kOk);
+      group_counts.push_back(f.convergence.steps);
+      if (g.convergence.last_qdot < kConverged) {
+        const double d = (f.q_d - g.q_d).cwiseAbs().maxCoeff();
+        EXPECT_LT(d, kAgreement) << "fast: last |qdot| " << f.convergence.last_qdot << ", "
+                                 << f.convergence.steps << " iterations";
+        group_worst = std::max(group_worst, d);
+        ++group_compared;
+      }
+    }
+    ++n;
+  }
+  std::printf("LocalOptim: %d of 200 long Euler runs converged, worst distance %.3g rad\n",
+              local_compared, local_worst);
+  std::printf("GroupOptim: %d of 200 long Euler runs converged, worst distance %.3g rad\n",
+              group_compared, group_worst);
+  printCounts("LocalOptim", local_counts);
+  printCounts("GroupOptim", group_counts);
+  EXPECT_GE(local_compared, 150);
+  // Measured: one robot of the 200 (scenario 18, robot 1) reaches a
+  // neighbouring stationary point 0.50 rad away (|qdot| 1e-15 after 10
+  // iterations): a basin the trust region and the monotone line search do not
+  // keep it out of. Not excluded: counted, and no second one is tolerated.
+  EXPECT_LE(local_off, 1);
+  EXPECT_GE(group_compared, 150);
+}
+
+}  // namespace
+}  // namespace coop
