@@ -3,6 +3,7 @@ coop_add_test(test_jacobian test_jacobian.cpp LIBS coop::kinematics)
 coop_add_test(test_jacobian_derivative test_jacobian_derivative.cpp LIBS coop::kinematics)
 coop_add_test(test_so3 test_so3.cpp LIBS coop::kinematics)
 coop_add_test(test_sincos test_sincos.cpp LIBS coop::kinematics)
+coop_add_test(test_atan2 test_atan2.cpp LIBS coop::kinematics)
 coop_add_test(test_pose_mean test_pose_mean.cpp LIBS coop::kinematics)
 
 # No heap: always built without NDEBUG so that Eigen's runtime no-malloc guard

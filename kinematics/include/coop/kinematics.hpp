@@ -1,5 +1,6 @@
 #pragma once
 // Umbrella header of the heap-free kinematics library.
+#include "coop/kinematics/atan2.hpp"
 #include "coop/kinematics/dh_row.hpp"
 #include "coop/kinematics/forward_kinematics.hpp"
 #include "coop/kinematics/iiwa14_model.hpp"
