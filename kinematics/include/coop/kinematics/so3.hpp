@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "coop/kinematics/atan2.hpp"
+#include "coop/kinematics/sincos.hpp"
 #include "coop/kinematics/types.hpp"
 
 namespace coop {
@@ -39,6 +41,10 @@ Mat3<Scalar> expSO3(const Vec3<Scalar>& w) {
 
 /// log: rotation matrix -> rotation vector (axis * angle) with angle in [0, pi].
 /// At exactly pi the axis sign is arbitrary (both are valid logarithms).
+/// Below pi/2 (every pose error of the planner) the same instructions run for
+/// every R: atan2FixedCost instead of the C library's atan2 (whose path, and
+/// instruction count, depends on the ratio), and the small-angle series is
+/// selected by an exact 0/1 product instead of a branch.
 template <typename Scalar>
 Vec3<Scalar> logSO3(const Mat3<Scalar>& R) {
   // v = sin(theta) * axis, c = cos(theta); atan2 keeps theta accurate everywhere.
@@ -46,15 +52,17 @@ Vec3<Scalar> logSO3(const Mat3<Scalar>& R) {
                        Scalar(0.5) * (R(1, 0) - R(0, 1)));
   const Scalar s = v.norm();
   const Scalar c = Scalar(0.5) * (R.trace() - Scalar(1));
+  const Scalar theta = atan2FixedCost(s, c);
   if (c > Scalar(0)) {
-    // theta < pi/2: theta / sin(theta) is well conditioned; series near 0,
-    // where atan2 is not called at all (libm's atan2 of a tiny ratio takes a
-    // data-dependent path: 14 k instructions of variation per GroupOptim call).
+    // theta < pi/2: theta / sin(theta) is well conditioned; series near 0.
     const Scalar small = std::is_same<Scalar, float>::value ? Scalar(1e-3) : Scalar(1e-5);
-    if (s < small) return (Scalar(1) + s * s / Scalar(6)) * v;
-    return (std::atan2(s, c) / s) * v;
+    const Scalar series = Scalar(s < small ? 1 : 0);
+    // theta / s is evaluated at s = 1 where the series is used (s may be 0).
+    const Scalar s_eval = (Scalar(1) - series) * s + series;
+    const Scalar scale =
+        series * (Scalar(1) + s * s / Scalar(6)) + (Scalar(1) - series) * (theta / s_eval);
+    return scale * v;
   }
-  const Scalar theta = std::atan2(s, c);
   // theta >= pi/2: axis a from a a^T = (sym(R) - c I) / (1 - c), largest diagonal.
   const Mat3<Scalar> B =
       (Scalar(0.5) * (R + R.transpose()) - c * Mat3<Scalar>::Identity()) / (Scalar(1) - c);
@@ -76,9 +84,17 @@ Mat3<Scalar> rightJacobianInverseSO3(const Vec3<Scalar>& w) {
   const Scalar theta2 = w.squaredNorm();
   const Scalar theta = std::sqrt(theta2);
   const Scalar small = std::is_same<Scalar, float>::value ? Scalar(2e-2) : Scalar(1e-3);
-  const Scalar c = theta < small ? Scalar(1) / Scalar(12) + theta2 / Scalar(720)
-                                 : Scalar(1) / theta2 - (Scalar(1) + std::cos(theta)) /
-                                                            (Scalar(2) * theta * std::sin(theta));
+  // As in logSO3: sinCos (fixed cost) and the series chosen by an exact 0/1
+  // product; the closed form is evaluated at theta = 1 where it is not used.
+  const Scalar series = Scalar(theta < small ? 1 : 0);
+  const Scalar t = (Scalar(1) - series) * theta + series;
+  const Scalar t2 = (Scalar(1) - series) * theta2 + series;
+  Scalar sin_t;
+  Scalar cos_t;
+  sinCos(t, sin_t, cos_t);
+  const Scalar closed = Scalar(1) / t2 - (Scalar(1) + cos_t) / (Scalar(2) * t * sin_t);
+  const Scalar c =
+      series * (Scalar(1) / Scalar(12) + theta2 / Scalar(720)) + (Scalar(1) - series) * closed;
   const Mat3<Scalar> k = skew(w);
   return Mat3<Scalar>::Identity() + Scalar(0.5) * k + c * (k * k);
 }
