@@ -1,6 +1,7 @@
-// coop-icount SCENARIO local|group [float]: one planner call inside a noinline
-// wrapper, for `valgrind --tool=callgrind --toggle-collect=coopIcountCall`
-// (tests/bench/icount.cmake). Prints the planner's status.
+// coop-icount SCENARIO local|group [float|double] [fast]: one planner call in a
+// noinline wrapper, for `valgrind --tool=callgrind --toggle-collect=coopIcountCall`
+// (tests/bench/icount.cmake). Default parameters (the paper's law and Euler
+// loop); `fast`: the smooth law with the Newton solver. Prints the status.
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -29,6 +30,12 @@ __attribute__((noinline)) coop::Status run(Call<Scalar>& c) {
                           c.local);
 }
 
+template <typename Scalar>
+void useFastSolver(coop::Params<Scalar>& p) {
+  p.obstacle_law = coop::ObstacleLaw::kSmooth;
+  p.solver = coop::Solver::kFast;
+}
+
 }  // namespace
 
 // The one function callgrind counts (C linkage: an unmangled name).
@@ -40,7 +47,8 @@ extern "C" __attribute__((noinline)) int coopIcountCall(void* call, int is_float
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: coop-icount SCENARIO local|group [float]\n       scenarios:");
+    std::fprintf(
+        stderr, "usage: coop-icount SCENARIO local|group [float|double] [fast]\n       scenarios:");
     for (const auto& s : coop::bench::icountScenarios())
       std::fprintf(stderr, " %s", s.name.c_str());
     std::fprintf(stderr, "\n");
@@ -48,6 +56,7 @@ int main(int argc, char** argv) {
   }
   const bool group = std::strcmp(argv[2], "group") == 0;
   const bool is_float = argc > 3 && std::strcmp(argv[3], "float") == 0;
+  const bool fast = argc > 4 && std::strcmp(argv[4], "fast") == 0;
   for (const auto& s : coop::bench::icountScenarios()) {
     if (s.name != argv[1]) continue;
     int st = 0;
@@ -56,11 +65,13 @@ int main(int argc, char** argv) {
       static Call<float> c;
       c.s = &sf;
       c.is_group = group;
+      if (fast) useFastSolver(c.params);
       st = coopIcountCall(&c, 1);
     } else {
       static Call<double> c;
       c.s = &s;
       c.is_group = group;
+      if (fast) useFastSolver(c.params);
       st = coopIcountCall(&c, 0);
     }
     std::printf("%s %s: status %d\n", argv[1], argv[2], st);
