@@ -2,7 +2,8 @@
 // pick instead, side by side in one run (issue 7, issue 3 "Benchmark"):
 //   coop (fixed size, double and float, default 500 steps and the coarse preset),
 //   the same algorithms with KDL + dynamic-size Eigen (must match to 1e-9),
-//   NLopt on the position-level potential (LD_SLSQP, LD_LBFGS, LN_BOBYQA, LN_COBYLA).
+//   and, at equal accuracy (1e-6 rad from coop's converged Euler run), NLopt,
+//   Ceres and Ipopt on the position-level problems (peer_comparison.hpp).
 // Before timing, every peer's result is checked; a mismatch exits with 1.
 //
 // Own options (coop::cli; --benchmark_* go to Google Benchmark):
@@ -10,6 +11,7 @@
 //   --calls=N           per-call latency (median, max) over N calls per scenario (default 200)
 //   --worst-case=N      N planner calls on random valid inputs (default 2000; >= 100000 documented)
 //   --realtime          mlockall + SCHED_FIFO for the latency runs, when permitted
+//   --random=N          random scenarios of the peer comparison (default 20)
 #include <benchmark/benchmark.h>
 #include <sched.h>
 #include <sys/mman.h>
@@ -24,9 +26,10 @@
 #include <string>
 #include <vector>
 
+#include "bench_params.hpp"
 #include "coop/cli/cli.hpp"
 #include "kdl_planner.hpp"
-#include "nlopt_peer.hpp"
+#include "peer_comparison.hpp"
 #include "potential.hpp"
 #include "scenarios.hpp"
 
@@ -36,7 +39,6 @@ namespace {
 constexpr double kMatchTolerance = 1e-9;     // KDL peer vs coop [rad]
 constexpr double kOptimumTolerance = 1e-4;   // "same optimum" [rad]
 constexpr double kFixedPointHorizon = 50.0;  // [s] the fully converged fixed point
-const char* const kNloptAlgorithms[] = {"LD_SLSQP", "LD_LBFGS", "LN_BOBYQA", "LN_COBYLA"};
 
 double maxAbs(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return (a - b).cwiseAbs().maxCoeff();
@@ -58,20 +60,6 @@ JointVector<Scalar> runGroup(const Scenario<Scalar>& s, const Params<Scalar>& pa
   return out.q_d;
 }
 
-Params<double> smoothParams(double horizon) {
-  Params<double> p;
-  p.obstacle_law = ObstacleLaw::kSmooth;
-  p.T_itr = horizon;
-  return p;
-}
-
-/// The smooth law with the fast solver (its default iteration cap).
-Params<double> fastParams() {
-  Params<double> p = smoothParams(5.0);
-  p.solver = Solver::kFast;
-  return p;
-}
-
 /// Everything checked and measured before the timing runs, per scenario.
 struct Accuracy {
   std::string scenario;
@@ -85,14 +73,6 @@ struct Accuracy {
   double grad_fd_error = 0;           // max |grad_fd P + b| over test points
   double b_at_fixed_point = 0;        // |b(q*)|_inf
   double grad_fd_at_fixed_point = 0;  // |grad_fd P(q*)|_inf
-  struct Nlopt {
-    std::string name;
-    double xtol = 0;  // the loosest xtol_abs that reaches the optimum within 1e-4
-    double error = 0;
-    int evaluations = 0;
-    bool reached = false;
-  };
-  std::vector<Nlopt> nlopt;
   JointVector<double> fixed_point;
 };
 
@@ -164,20 +144,6 @@ bool checkScenario(const Scenario<double>& s, Accuracy& acc) {
       break;
     }
   }
-  for (const char* name : kNloptAlgorithms) {
-    Accuracy::Nlopt r{name};
-    for (double xtol = 1e-3; xtol >= 1e-12; xtol /= 10.0) {
-      const NloptRun run = nloptMinimise(problem, name, s.q_now, xtol);
-      r.xtol = xtol;
-      r.error = maxAbs(run.q, q_star);
-      r.evaluations = run.evaluations;
-      if (r.error < kOptimumTolerance) {
-        r.reached = true;
-        break;
-      }
-    }
-    acc.nlopt.push_back(r);
-  }
   return ok;
 }
 
@@ -196,10 +162,6 @@ void printAccuracy(const Accuracy& a) {
       "  coop 5 s (smooth law) to the 50 s fixed point: %.2e rad; within 1e-4 after %.0f s\n",
       a.coop5_to_fixed, a.coop_horizon_needed);
   std::printf("  coop fast solver to the fixed point: %.2e rad\n", a.fast_to_fixed);
-  for (const auto& n : a.nlopt) {
-    std::printf("  NLopt %-9s xtol_abs %.0e: %.2e rad from the fixed point, %d evaluations%s\n",
-                n.name.c_str(), n.xtol, n.error, n.evaluations, n.reached ? "" : " (NOT reached)");
-  }
 }
 
 // ---- Timing runs (Google Benchmark) ----
@@ -259,17 +221,6 @@ void registerAll(const std::vector<Scenario<double>>& scenarios,
       registerCoop<double, false>("optimum_coop_1e-4/double" + tail, s,
                                   smoothParams(a.coop_horizon_needed));
     }
-    const PotentialProblem problem =
-        makePotentialProblem(s.robot, smoothParams(5.0), s.w_T_goal, s.obstacles);
-    for (const auto& n : a.nlopt) {
-      const std::string name = "optimum_nlopt_" + n.name + "/double" + tail;
-      const double xtol = n.xtol;
-      const std::string algorithm = n.name;
-      const JointVector<double> q_now = s.q_now;
-      benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) {
-        for (auto _ : st) benchmark::DoNotOptimize(nloptMinimise(problem, algorithm, q_now, xtol));
-      });
-    }
   }
 }
 
@@ -297,45 +248,6 @@ Latency measure(const std::string& name, std::size_t calls, F&& call) {
   l.p999_us = sorted[std::min(calls - 1, static_cast<std::size_t>(0.999 * double(calls)))];
   l.max_us = sorted.back();
   return l;
-}
-
-/// Random valid inputs: q inside the limits, a goal within 0.1 m / 0.3 rad of
-/// the object at q, 0 to 8 point or line obstacles within 0.4 m of the POIs.
-std::vector<Scenario<double>> randomInputs(std::size_t count, std::uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::uniform_int_distribution<int> obstacles(0, 8);
-  std::uniform_int_distribution<int> poi_pick(0, kPoiCount - 1);
-  const Scenario<double> base = paperScenarios()[0];
-  std::vector<Scenario<double>> out;
-  out.reserve(count);
-  for (std::size_t n = 0; n < count; ++n) {
-    Scenario<double> s = base;
-    for (int i = 0; i < PandaModel::kDof; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      s.q_now(i) = PandaModel::kQMin[k] +
-                   (PandaModel::kQMax[k] - PandaModel::kQMin[k]) * (0.5 + 0.5 * unit(rng));
-    }
-    KinematicsData<double> kin;
-    forwardKinematics(kin, s.q_now);
-    s.w_T_goal = s.robot.w_T_b * objectPose(kin, s.robot.ee_T_obj);
-    s.w_T_goal.p += 0.1 * Vec3<double>(unit(rng), unit(rng), unit(rng)) / std::sqrt(3.0);
-    s.w_T_goal.R =
-        expSO3(Vec3<double>(0.3 * Vec3<double>(unit(rng), unit(rng), unit(rng)) / std::sqrt(3.0))) *
-        s.w_T_goal.R;
-    const int count_obs = obstacles(rng);
-    for (int o = 0; o < count_obs; ++o) {
-      const Vec3<double> p =
-          poiWorld(s.robot, s.q_now, kAllPois[static_cast<std::size_t>(poi_pick(rng))]) +
-          0.4 * Vec3<double>(unit(rng), unit(rng), unit(rng)) / std::sqrt(3.0);
-      const Obstacle<double> ob =
-          (o % 2 == 0) ? Obstacle<double>::point(p)
-                       : Obstacle<double>::line(p, Vec3<double>(unit(rng), unit(rng), 1.0));
-      (void)s.obstacles.push(ob);
-    }
-    out.push_back(s);
-  }
-  return out;
 }
 
 std::vector<Latency> latencyRuns(const std::vector<Scenario<double>>& scenarios, std::size_t calls,
@@ -384,6 +296,7 @@ int main(int argc, char** argv) {
   std::string report;
   long calls_arg = 200;
   long worst_arg = 2000;
+  long random_arg = 20;
   bool realtime = false;
   // Google Benchmark's own options (--benchmark_*) go to it; the rest are ours.
   std::vector<char*> rest{argv[0]};
@@ -402,6 +315,7 @@ int main(int argc, char** argv) {
   app.option("--calls", calls_arg, "per-call latency (median, max) over N calls per scenario (default 200)").range(1, 1e9);
   app.option("--worst-case", worst_arg, "N planner calls on random valid inputs (default 2000; >= 100000 documented)")
       .range(0, 1e9);
+  app.option("--random", random_arg, "random scenarios of the peer comparison (default 20)").range(0, 1e6);
   app.flag("--realtime", realtime, "mlockall + SCHED_FIFO for the latency runs, when permitted");
   app.footer("Google Benchmark's own options (--benchmark_filter=..., --benchmark_min_time=...)\n"
              "are passed to it.");
@@ -421,6 +335,11 @@ int main(int argc, char** argv) {
     printAccuracy(a);
     accuracy.push_back(a);
   }
+  // The equal-accuracy comparison (issue 18); its random scenarios come from
+  // their own stream, not the latency runs'.
+  std::vector<ScenarioComparison> peers;
+  ok = comparePeers(scenarios, randomInputs(static_cast<std::size_t>(random_arg), 23), peers) && ok;
+  printPeerComparison(peers);
   if (!ok) {
     std::fprintf(stderr, "coop-bench: a peer's result does not match coop's (see above)\n");
     return 1;
@@ -461,12 +380,6 @@ int main(int argc, char** argv) {
                           {"grad_fd_error", a.grad_fd_error},
                           {"b_at_fixed_point", a.b_at_fixed_point},
                           {"grad_fd_at_fixed_point", a.grad_fd_at_fixed_point}};
-      for (const auto& n : a.nlopt) {
-        s["nlopt"][n.name] = {{"xtol", n.xtol},
-                              {"error", n.error},
-                              {"evaluations", n.evaluations},
-                              {"reached", n.reached}};
-      }
       j["accuracy"][a.scenario] = s;
     }
     for (const Latency& l : latency) {
@@ -475,11 +388,13 @@ int main(int argc, char** argv) {
                               {"p999_us", l.p999_us},
                               {"max_us", l.max_us}};
     }
+    j["peers"] = peerReport(peers);
     j["realtime"] = rt_granted;
     std::ofstream(report) << j.dump(2) << "\n";
   }
 
   registerAll(scenarios, accuracy);
+  registerPeerBenchmarks(peers);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -49,16 +49,18 @@ double potential(const PotentialProblem& problem, const JointVector<double>& q,
   forwardKinematics(kin, q);
   const Transform<double> b_T_obj = objectPose(kin, problem.robot.ee_T_obj);
   const Vec6<double> e = poseError(problem.b_T_goal, b_T_obj);
-  double value = 0.5 * k_t * e.squaredNorm();
+  const double k_x = problem.with_transport ? k_t : 0.0;
+  double value = 0.5 * k_x * e.squaredNorm();
   const JointVector<double> dq = q - p.q_mpb;
   value += 0.5 * k_m * dq.squaredNorm();
   JointVector<double> b = JointVector<double>::Zero();
   if (grad != nullptr) {
     Jacobian<double> J;
     objectJacobian(kin, problem.robot.ee_T_obj, J);
-    b = k_t * J.transpose() * e - k_m * dq;
+    b = k_x * J.transpose() * e - k_m * dq;
   }
-  for (const Poi poi : kAllPois) {
+  for (int j = problem.first_poi; j < kPoiCount; ++j) {
+    const Poi poi = kAllPois[static_cast<std::size_t>(j)];
     const Vec3<double> x = poiPosition(kin, problem.robot.ee_T_obj, poi);
     LinearJacobian<double> Jv;
     if (grad != nullptr) poiLinearJacobian(kin, problem.robot.ee_T_obj, poi, Jv);

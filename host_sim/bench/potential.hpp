@@ -24,6 +24,10 @@ struct PotentialProblem {
   Params<double> params;  ///< must use ObstacleLaw::kSmooth and isotropic gains
   Transform<double> b_T_goal;
   std::vector<Obstacle<double>> b_obstacles;
+  /// GroupOptim's objective (group_problem.hpp) drops the transport term and
+  /// the object POI; LocalOptim's potential has both.
+  bool with_transport = true;
+  int first_poi = 0;
 };
 
 PotentialProblem makePotentialProblem(const RobotSetup<double>& robot, const Params<double>& params,

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs coop-bench (coop vs KDL + dynamic Eigen vs NLopt, one run, same
+# Runs coop-bench (coop vs KDL + dynamic Eigen, NLopt, Ceres, Ipopt; one run, same
 # scenarios), counts instructions with callgrind, and writes the Markdown
 # table to host_sim/bench/RESULTS.md (override with OUT=...).
 # Usage: host_sim/bench/run_comparison.sh [BUILD_DIR]   (default build/host)
@@ -59,6 +59,7 @@ L.append(f"Date: {datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC. Machine: {cpu}
 L.append("Command: `host_sim/bench/run_comparison.sh` (after `cmake --workflow --preset host`).\n")
 for s, acc in rep["accuracy"].items():
     L.append(f"\n## Scenario `{s}`\n")
+    L.append("(The peers at equal accuracy: the section \"Equal accuracy\" below.)\n")
     L.append("| planner | median per call [us] | ratio to coop (same law) | result vs coop (same law) [rad] | instructions |")
     L.append("|---|---:|---:|---:|---:|")
     for kind in ("local", "group"):
@@ -87,13 +88,77 @@ for s, acc in rep["accuracy"].items():
     L.append(f"| coop LocalOptim, {h:.0f} s horizon (first to reach 1e-4) | {fmt(c4)} | 1.0x | < 1e-4 | {int(h * 100)} |")
     cf = us(f"coop_local/fast/{s}")
     L.append(f"| coop LocalOptim, fast solver | {fmt(cf)} | {ratio(cf, c4)} | {acc['fast_to_fixed']:.1e} | cap 20 iterations |")
-    for name, n in acc["nlopt"].items():
-        t = us(f"optimum_nlopt_{name}/double/{s}")
-        reached = "" if n["reached"] else " (not reached)"
-        L.append(f"| NLopt {name}, xtol_abs {n['xtol']:.0e} | {fmt(t)} | {ratio(t, c4)} | {n['error']:.1e}{reached} | {n['evaluations']} |")
     L.append("")
     L.append(f"Potential check: relative |grad_FD P + b| = {acc['grad_fd_error']:.1e} over 20 points; "
              f"at the fixed point |b| = {acc['b_at_fixed_point']:.1e}, |grad_FD P| = {acc['grad_fd_at_fixed_point']:.1e}.\n")
+import statistics
+peers = rep["peers"]
+def problem(kind): return "LocalOptim" if kind == "local" else "GroupOptim"
+def e(x): return "n/a" if x is None else f"{x:.1e}"
+def rows_of(s): return peers[s]["rows"]
+def coop_time(s, kind, which): return us(f"peers/coop_{which}_{kind}/{s}")
+L.append("\n## Equal accuracy: 1e-6 rad from the converged optimum (issue 18)\n")
+L.append("Every solver starts from the scenario's q_now. The reference is coop's own Euler loop "
+         "under the smooth law, run for 60 s (doubled up to 480 s until |qdot| < 1e-9 at its end; "
+         "a GroupOptim reference that is damped is off the constraint and not used). "
+         "LocalOptim's peers minimise the potential P(q) of potential.hpp (-grad P = b of Eq. 10); "
+         "GroupOptim's minimise P without the transport term and the object POI subject to "
+         "Eq. (11) as 6 equalities, x~(T_obj_d, T_obj(q)) = 0 (group_problem.hpp), with the exact "
+         "constraint Jacobian -[J_v; J_r^-1(phi) J_w]. Joint limits are bounds (NLopt, Ipopt); "
+         "Ceres has none: the potential's limit term alone keeps it in, and 'beyond limits' "
+         "is how far any point it evaluated went past one. "
+         "Each peer runs once with tight tolerances, every evaluation logged: 'evaluations' is "
+         "the count up to the first point within 1e-6 rad (max-abs over joints) of the reference. "
+         "The timed run stops there (NLopt: force_stop in that evaluation; Ceres and Ipopt: their "
+         "iteration callback after that iteration), so the time is what the peer needs for 1e-6 "
+         "and no more; a peer that never gets there is timed to its own stop and marked. "
+         "'own end' is where the tight run ends by itself. coop runs as configured (its "
+         "evaluations column: convergence.steps, Euler steps or Newton iterations) and its "
+         "distance is what it returns. Ratios: peer time / coop time on the same scenario.\n")
+for s in [k for k, v in peers.items() if not v["random"]]:
+    p = peers[s]
+    L.append(f"\n### Scenario `{s}`\n")
+    L.append(f"Reference: LocalOptim {p['local_reference']['horizon']:.0f} s, |qdot| {p['local_reference']['last_qdot']:.1e}; "
+             f"GroupOptim {p['group_reference']['horizon']:.0f} s, |qdot| {p['group_reference']['last_qdot']:.1e}"
+             f"{' (damped)' if p['group_reference']['damped'] else ''}. "
+             f"Constraint Jacobian vs central differences: {p['constraint_fd_error']:.1e} (relative).\n")
+    L.append("| solver | problem | median per call [us] | ratio to coop fast | ratio to coop default | evaluations to 1e-6 | distance at stop [rad] | own end [rad] | beyond limits [rad] |")
+    L.append("|---|---|---:|---:|---:|---:|---:|---:|---:|")
+    for r in rows_of(s):
+        t = us(f"peers/{r['key']}/{s}")
+        ev = str(r["evaluations"]) if r["coop"] or r["reached"] else f"not reached (closest {r['closest']:.1e})"
+        L.append(f"| {r['label']} | {problem(r['kind'])} | {fmt(t)} | {ratio(t, coop_time(s, r['kind'], 'fast'))} | "
+                 f"{ratio(t, coop_time(s, r['kind'], 'default'))} | {ev} | {e(r['at_stop'])} | "
+                 f"{'' if r['coop'] else e(r['own_distance'])} | {'' if r['coop'] else e(r['limit_excess'])} |")
+rand = [k for k, v in peers.items() if v["random"]]
+if rand:
+    L.append(f"\n### {len(rand)} random scenarios (medians)\n")
+    usable = {kind: sum(peers[s][f"{kind}_reference"]["usable"] for s in rand) for kind in ("local", "group")}
+    L.append(f"Random inputs (scenarios.hpp randomInputs, seed 23). References usable: LocalOptim "
+             f"{usable['local']} of {len(rand)}, GroupOptim {usable['group']} of {len(rand)} (the others: "
+             f"|qdot| >= 1e-9 after 480 s, or damped). Per solver over the usable ones: the median of the "
+             f"per-scenario times, of the per-scenario ratios, of the evaluations (reached runs only) and of "
+             f"the distances at stop; 'beyond limits' is the maximum.\n")
+    L.append("| solver | problem | median per call [us] | median ratio to coop fast | median ratio to coop default | median evaluations to 1e-6 | reached 1e-6 | median distance at stop [rad] | max beyond limits [rad] |")
+    L.append("|---|---|---:|---:|---:|---:|---:|---:|---:|")
+    order = []
+    for s in rand:
+        for r in rows_of(s):
+            if (r["label"], r["kind"]) not in order: order.append((r["label"], r["kind"]))
+    def med(xs): return statistics.median(xs) if xs else None
+    for label, kind in order:
+        rs = [(s, r) for s in rand for r in rows_of(s) if r["label"] == label and r["kind"] == kind]
+        times = [us(f"peers/{r['key']}/{s}") for s, r in rs]
+        rf = [t / coop_time(s, kind, "fast") for (s, r), t in zip(rs, times) if t and coop_time(s, kind, "fast")]
+        rd = [t / coop_time(s, kind, "default") for (s, r), t in zip(rs, times) if t and coop_time(s, kind, "default")]
+        evs = [r["evaluations"] for s, r in rs if r["coop"] or r["reached"]]
+        reached = sum(1 for s, r in rs if r["reached"])
+        coop = rs[0][1]["coop"]
+        mr = med(rf); md = med(rd)
+        L.append(f"| {label} | {problem(kind)} | {fmt(med([t for t in times if t]))} | "
+                 f"{'n/a' if mr is None else f'{mr:.1f}x'} | {'n/a' if md is None else f'{md:.1f}x'} | "
+                 f"{'n/a' if not evs else f'{med(evs):.0f}'} | {reached} of {len(rs)} | "
+                 f"{e(med([r['at_stop'] for s, r in rs]))} | {'' if coop else e(max(r['limit_excess'] for s, r in rs))} |")
 L.append("\n## Latency per call (steady_clock around each call)\n")
 L.append(f"Realtime (mlockall + SCHED_FIFO): {'yes' if rep.get('realtime') else 'no'}.\n")
 L.append("| run | calls | median [us] | p99.9 [us] | max [us] |")

@@ -1,6 +1,8 @@
 #include "scenarios.hpp"
 
 #include <array>
+#include <cmath>
+#include <random>
 
 namespace coop::bench {
 
@@ -69,6 +71,44 @@ std::vector<Scenario<double>> icountScenarios() {
   singular.w_T_goal.p += Vec3<double>(0.0, 0.0, 0.05);  // push further out along the arm
   all.push_back(singular);
   return all;
+}
+
+std::vector<Scenario<double>> randomInputs(std::size_t count, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> obstacles(0, 8);
+  std::uniform_int_distribution<int> poi_pick(0, kPoiCount - 1);
+  const Scenario<double> base = paperScenarios()[0];
+  std::vector<Scenario<double>> out;
+  out.reserve(count);
+  for (std::size_t n = 0; n < count; ++n) {
+    Scenario<double> s = base;
+    s.name = "random_" + std::to_string(n);
+    for (int i = 0; i < PandaModel::kDof; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      s.q_now(i) = PandaModel::kQMin[k] +
+                   (PandaModel::kQMax[k] - PandaModel::kQMin[k]) * (0.5 + 0.5 * unit(rng));
+    }
+    KinematicsData<double> kin;
+    forwardKinematics(kin, s.q_now);
+    s.w_T_goal = s.robot.w_T_b * objectPose(kin, s.robot.ee_T_obj);
+    s.w_T_goal.p += 0.1 * Vec3<double>(unit(rng), unit(rng), unit(rng)) / std::sqrt(3.0);
+    s.w_T_goal.R =
+        expSO3(Vec3<double>(0.3 * Vec3<double>(unit(rng), unit(rng), unit(rng)) / std::sqrt(3.0))) *
+        s.w_T_goal.R;
+    const int count_obs = obstacles(rng);
+    for (int o = 0; o < count_obs; ++o) {
+      const Vec3<double> p =
+          poiWorld(s.robot, s.q_now, kAllPois[static_cast<std::size_t>(poi_pick(rng))]) +
+          0.4 * Vec3<double>(unit(rng), unit(rng), unit(rng)) / std::sqrt(3.0);
+      const Obstacle<double> ob =
+          (o % 2 == 0) ? Obstacle<double>::point(p)
+                       : Obstacle<double>::line(p, Vec3<double>(unit(rng), unit(rng), 1.0));
+      (void)s.obstacles.push(ob);
+    }
+    out.push_back(s);
+  }
+  return out;
 }
 
 }  // namespace coop::bench

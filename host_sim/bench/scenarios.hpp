@@ -5,6 +5,7 @@
 // inputs of the instruction-count test (obstacles at every POI, near the joint
 // limits, near a singularity). All poses and obstacles in the world frame.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -49,5 +50,10 @@ std::vector<Scenario<double>> paperScenarios();
 /// "near_limits" and "near_singularity": inputs as different as possible for
 /// the constant-instruction-count check.
 std::vector<Scenario<double>> icountScenarios();
+
+/// Random valid inputs named random_<n>: q inside the limits, a goal within
+/// 0.1 m / 0.3 rad of the object at q, 0 to 8 point or line obstacles within
+/// 0.4 m of the POIs.
+std::vector<Scenario<double>> randomInputs(std::size_t count, std::uint32_t seed);
 
 }  // namespace coop::bench

@@ -8,7 +8,7 @@ endif()
 # result does not match coop's, when the potential's gradient check fails, or
 # a benchmark reports an error.
 add_test(NAME bench_smoke
-         COMMAND coop-bench --calls=20 --worst-case=200 --benchmark_min_time=0.0001
+         COMMAND coop-bench --calls=20 --worst-case=200 --random=3 --benchmark_min_time=0.0001
                  --benchmark_filter=. --report=${CMAKE_CURRENT_BINARY_DIR}/smoke_report.json)
 set_tests_properties(bench_smoke PROPERTIES TIMEOUT 300)
 add_test(NAME planner_instruction_count
