@@ -28,16 +28,8 @@ Vec6<double> poseConstraint(const PotentialProblem& problem, const JointVector<d
 
 Jacobian<double> poseConstraintFd(const PotentialProblem& problem, const JointVector<double>& q,
                                   double h) {
-  Jacobian<double> J;
-  for (int i = 0; i < PandaModel::kDof; ++i) {
-    JointVector<double> a = q;
-    JointVector<double> b = q;
-    a(i) += h;
-    b(i) -= h;
-    J.col(i) =
-        (poseConstraint(problem, a, nullptr) - poseConstraint(problem, b, nullptr)) / (2 * h);
-  }
-  return J;
+  const auto c = [&](const JointVector<double>& x) { return poseConstraint(problem, x, nullptr); };
+  return centralDifferences<6>(c, q, h);
 }
 
 }  // namespace coop::bench

@@ -85,15 +85,10 @@ double potential(const PotentialProblem& problem, const JointVector<double>& q,
 
 JointVector<double> potentialGradientFd(const PotentialProblem& problem,
                                         const JointVector<double>& q, double h) {
-  JointVector<double> g;
-  for (int i = 0; i < PandaModel::kDof; ++i) {
-    JointVector<double> a = q;
-    JointVector<double> c = q;
-    a(i) += h;
-    c(i) -= h;
-    g(i) = (potential(problem, a, nullptr) - potential(problem, c, nullptr)) / (2.0 * h);
-  }
-  return g;
+  const auto P = [&](const JointVector<double>& x) {
+    return Eigen::Matrix<double, 1, 1>(potential(problem, x, nullptr));
+  };
+  return centralDifferences<1>(P, q, h).transpose();
 }
 
 }  // namespace coop::bench

@@ -38,6 +38,22 @@ PotentialProblem makePotentialProblem(const RobotSetup<double>& robot, const Par
 double potential(const PotentialProblem& problem, const JointVector<double>& q,
                  JointVector<double>* grad);
 
+/// Central differences of f: JointVector -> R^rows at q (step h), one column per joint.
+template <int kRows, typename F>
+Eigen::Matrix<double, kRows, PandaModel::kDof> centralDifferences(F&& f,
+                                                                  const JointVector<double>& q,
+                                                                  double h) {
+  Eigen::Matrix<double, kRows, PandaModel::kDof> D;
+  for (int i = 0; i < PandaModel::kDof; ++i) {
+    JointVector<double> a = q;
+    JointVector<double> b = q;
+    a(i) += h;
+    b(i) -= h;
+    D.col(i) = (f(a) - f(b)) / (2.0 * h);
+  }
+  return D;
+}
+
 /// Central finite-difference gradient of P (step h).
 JointVector<double> potentialGradientFd(const PotentialProblem& problem,
                                         const JointVector<double>& q, double h = 1e-6);

@@ -145,7 +145,7 @@ if rand:
     for s in rand:
         for r in rows_of(s):
             if (r["label"], r["kind"]) not in order: order.append((r["label"], r["kind"]))
-    def med(xs): return statistics.median(xs) if xs else None
+    def median_of(xs): return statistics.median(xs) if xs else None
     for label, kind in order:
         rs = [(s, r) for s in rand for r in rows_of(s) if r["label"] == label and r["kind"] == kind]
         times = [us(f"peers/{r['key']}/{s}") for s, r in rs]
@@ -154,11 +154,11 @@ if rand:
         evs = [r["evaluations"] for s, r in rs if r["coop"] or r["reached"]]
         reached = sum(1 for s, r in rs if r["reached"])
         coop = rs[0][1]["coop"]
-        mr = med(rf); md = med(rd)
-        L.append(f"| {label} | {problem(kind)} | {fmt(med([t for t in times if t]))} | "
+        mr = median_of(rf); md = median_of(rd)
+        L.append(f"| {label} | {problem(kind)} | {fmt(median_of([t for t in times if t]))} | "
                  f"{'n/a' if mr is None else f'{mr:.1f}x'} | {'n/a' if md is None else f'{md:.1f}x'} | "
-                 f"{'n/a' if not evs else f'{med(evs):.0f}'} | {reached} of {len(rs)} | "
-                 f"{e(med([r['at_stop'] for s, r in rs]))} | {'' if coop else e(max(r['limit_excess'] for s, r in rs))} |")
+                 f"{'n/a' if not evs else f'{median_of(evs):.0f}'} | {reached} of {len(rs)} | "
+                 f"{e(median_of([r['at_stop'] for s, r in rs]))} | {'' if coop else e(max(r['limit_excess'] for s, r in rs))} |")
 L.append("\n## Latency per call (steady_clock around each call)\n")
 L.append(f"Realtime (mlockall + SCHED_FIFO): {'yes' if rep.get('realtime') else 'no'}.\n")
 L.append("| run | calls | median [us] | p99.9 [us] | max [us] |")

@@ -15,3 +15,5 @@ add_test(NAME planner_instruction_count
          COMMAND ${CMAKE_COMMAND} -DICOUNT=$<TARGET_FILE:coop-icount>
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/icount -P ${CMAKE_CURRENT_SOURCE_DIR}/icount.cmake)
 set_tests_properties(planner_instruction_count PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SKIPPED:")
+# The peers' derivatives and their reaching coop's optimum (issue 18).
+coop_add_test(bench_peers_test peers_test.cpp LIBS coop_bench_peers)
