@@ -24,6 +24,10 @@ struct PotentialProblem {
   Params<double> params;  ///< must use ObstacleLaw::kSmooth and isotropic gains
   Transform<double> b_T_goal;
   std::vector<Obstacle<double>> b_obstacles;
+  /// GroupOptim's objective (group_problem.hpp) drops the transport term and
+  /// the object POI; LocalOptim's potential has both.
+  bool with_transport = true;
+  int first_poi = 0;
 };
 
 PotentialProblem makePotentialProblem(const RobotSetup<double>& robot, const Params<double>& params,
@@ -33,6 +37,22 @@ PotentialProblem makePotentialProblem(const RobotSetup<double>& robot, const Par
 /// P(q); writes -b(q) (the analytic gradient) to grad when it is non-null.
 double potential(const PotentialProblem& problem, const JointVector<double>& q,
                  JointVector<double>* grad);
+
+/// Central differences of f: JointVector -> R^rows at q (step h), one column per joint.
+template <int kRows, typename F>
+Eigen::Matrix<double, kRows, PandaModel::kDof> centralDifferences(F&& f,
+                                                                  const JointVector<double>& q,
+                                                                  double h) {
+  Eigen::Matrix<double, kRows, PandaModel::kDof> D;
+  for (int i = 0; i < PandaModel::kDof; ++i) {
+    JointVector<double> a = q;
+    JointVector<double> b = q;
+    a(i) += h;
+    b(i) -= h;
+    D.col(i) = (f(a) - f(b)) / (2.0 * h);
+  }
+  return D;
+}
 
 /// Central finite-difference gradient of P (step h).
 JointVector<double> potentialGradientFd(const PotentialProblem& problem,

@@ -8,10 +8,12 @@ endif()
 # result does not match coop's, when the potential's gradient check fails, or
 # a benchmark reports an error.
 add_test(NAME bench_smoke
-         COMMAND coop-bench --calls=20 --worst-case=200 --benchmark_min_time=0.0001
+         COMMAND coop-bench --calls=20 --worst-case=200 --random=3 --benchmark_min_time=0.0001
                  --benchmark_filter=. --report=${CMAKE_CURRENT_BINARY_DIR}/smoke_report.json)
 set_tests_properties(bench_smoke PROPERTIES TIMEOUT 300)
 add_test(NAME planner_instruction_count
          COMMAND ${CMAKE_COMMAND} -DICOUNT=$<TARGET_FILE:coop-icount>
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/icount -P ${CMAKE_CURRENT_SOURCE_DIR}/icount.cmake)
 set_tests_properties(planner_instruction_count PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SKIPPED:")
+# The peers' derivatives and their reaching coop's optimum (issue 18).
+coop_add_test(bench_peers_test peers_test.cpp LIBS coop_bench_peers)
