@@ -2,7 +2,7 @@
 
 #include <kdl/frames.hpp>
 
-#include "support/kdl_panda.hpp"
+#include "support/kdl_chain.hpp"
 
 namespace coop::bench {
 
@@ -27,7 +27,7 @@ Eigen::Vector3d toEigen(const KDL::Vector& v) { return Eigen::Vector3d(v.x(), v.
 KdlPlanner::KdlPlanner(const RobotSetup<double>& robot, const Params<double>& params)
     : robot_(robot),
       params_(params),
-      chain_(test::pandaChain(robot.ee_T_obj)),
+      chain_(test::modelChain<PandaModel>(robot.ee_T_obj)),
       fk_(chain_),
       jac_(chain_),
       q_lo_(PandaModel::kDof),
@@ -83,7 +83,8 @@ void KdlPlanner::evaluate(const Eigen::VectorXd& q, bool with_transport, Terms& 
     t.b += t.J.transpose() * p.W1 * t.xdot;
   }
   // Obstacle terms: every (POI, obstacle) pair with W2 = s W_obs, v = K_obs d.
-  const int segments[] = {-1, test::kKdlTcpSegment, test::kKdlWristSegment, test::kKdlElbowSegment};
+  const int segments[] = {-1, test::kKdlTcpSegment<>, test::kKdlWristSegment<>,
+                          test::kKdlElbowSegment<>};
   for (int j = with_transport ? 0 : 1; j < 4; ++j) {
     Eigen::MatrixXd Jv;
     Eigen::Vector3d x;

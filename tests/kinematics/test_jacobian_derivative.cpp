@@ -1,10 +1,11 @@
-// The Jacobian derivatives (jacobian_derivative.hpp) and the log map's
+// The Jacobian derivatives (jacobian_derivative.hpp) of every model and the log map's
 // derivative (rightJacobianInverseSO3) against central differences.
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "coop/kinematics.hpp"
+#include "support/models.hpp"
 #include "support/random_joints.hpp"
 
 namespace coop {
@@ -12,7 +13,6 @@ namespace {
 
 constexpr int kSamples = 200;
 constexpr double kStep = 1e-6;
-constexpr int kDof = PandaModel::kDof;
 
 Transform<double> testGrasp() {
   Transform<double> ee_T_obj;
@@ -22,34 +22,41 @@ Transform<double> testGrasp() {
 }
 
 /// The full 6-row Jacobian of a POI (object: all joints, others their last joint).
-Jacobian<double> poiJacobian(const KinematicsData<double>& data, Poi poi) {
-  Jacobian<double> J;
-  pointJacobian(data, poiLastJoint(poi), poiPosition(data, testGrasp(), poi), J);
+template <typename Model>
+Jacobian<double, Model> poiJacobian(const KinematicsData<double, Model>& data, Poi poi) {
+  Jacobian<double, Model> J;
+  pointJacobian(data, poiLastJoint<Model>(poi), poiPosition(data, testGrasp(), poi), J);
   return J;
 }
 
-TEST(JacobianDerivative, EveryPoiJacobianDerivativeMatchesCentralDifferences) {
+template <typename Model>
+class JacobianDerivative : public ::testing::Test {};
+TYPED_TEST_SUITE(JacobianDerivative, test::AllModels, test::ModelName);
+
+TYPED_TEST(JacobianDerivative, EveryPoiJacobianDerivativeMatchesCentralDifferences) {
+  using Model = TypeParam;
+  constexpr int kDof = Model::kDof;
   std::mt19937 rng(7);
-  KinematicsData<double> data;
-  KinematicsData<double> plus;
-  KinematicsData<double> minus;
+  KinematicsData<double, Model> data;
+  KinematicsData<double, Model> plus;
+  KinematicsData<double, Model> minus;
   for (const Poi poi : kAllPois) {
     double worst = 0.0;
     for (int n = 0; n < kSamples; ++n) {
-      const JointVector<double> q = test::randomJoints(rng);
+      const JointVector<double, Model> q = test::randomJoints<Model>(rng);
       forwardKinematics(data, q);
       const Vec3<double> p = poiPosition(data, testGrasp(), poi);
       for (int i = 0; i < kDof; ++i) {
-        JointVector<double> qp = q;
-        JointVector<double> qm = q;
+        JointVector<double, Model> qp = q;
+        JointVector<double, Model> qm = q;
         qp(i) += kStep;
         qm(i) -= kStep;
         forwardKinematics(plus, qp);
         forwardKinematics(minus, qm);
-        const Jacobian<double> fd =
+        const Jacobian<double, Model> fd =
             (poiJacobian(plus, poi) - poiJacobian(minus, poi)) / (2 * kStep);
-        Jacobian<double> dJ;
-        pointJacobianDerivative(data, poiLastJoint(poi), p, i, dJ);
+        Jacobian<double, Model> dJ;
+        pointJacobianDerivative(data, poiLastJoint<Model>(poi), p, i, dJ);
         worst = std::max(worst, (fd - dJ).cwiseAbs().maxCoeff());
       }
     }
@@ -57,39 +64,41 @@ TEST(JacobianDerivative, EveryPoiJacobianDerivativeMatchesCentralDifferences) {
   }
 }
 
-TEST(JacobianDerivative, ContractionIsTheDerivativeOfJTransposeY) {
+TYPED_TEST(JacobianDerivative, ContractionIsTheDerivativeOfJTransposeY) {
+  using Model = TypeParam;
+  constexpr int kDof = Model::kDof;
   std::mt19937 rng(11);
   std::normal_distribution<double> normal(0.0, 1.0);
-  KinematicsData<double> data;
-  KinematicsData<double> plus;
-  KinematicsData<double> minus;
+  KinematicsData<double, Model> data;
+  KinematicsData<double, Model> plus;
+  KinematicsData<double, Model> minus;
   for (const Poi poi : kAllPois) {
     double worst = 0.0;
     double worst_linear = 0.0;
     double asymmetry = 0.0;
     for (int n = 0; n < kSamples; ++n) {
-      const JointVector<double> q = test::randomJoints(rng);
+      const JointVector<double, Model> q = test::randomJoints<Model>(rng);
       const Vec3<double> yv(normal(rng), normal(rng), normal(rng));
       const Vec3<double> yw(normal(rng), normal(rng), normal(rng));
       Vec6<double> y;
       y << yv, yw;
       forwardKinematics(data, q);
       const Vec3<double> p = poiPosition(data, testGrasp(), poi);
-      JointMatrix<double> C;
-      JointMatrix<double> Cv;
-      contractedJacobianDerivative(data, poiLastJoint(poi), p, yv, yw, C);
-      contractedLinearJacobianDerivative(data, poiLastJoint(poi), p, yv, Cv);
+      JointMatrix<double, Model> C;
+      JointMatrix<double, Model> Cv;
+      contractedJacobianDerivative(data, poiLastJoint<Model>(poi), p, yv, yw, C);
+      contractedLinearJacobianDerivative(data, poiLastJoint<Model>(poi), p, yv, Cv);
       for (int i = 0; i < kDof; ++i) {
-        JointVector<double> qp = q;
-        JointVector<double> qm = q;
+        JointVector<double, Model> qp = q;
+        JointVector<double, Model> qm = q;
         qp(i) += kStep;
         qm(i) -= kStep;
         forwardKinematics(plus, qp);
         forwardKinematics(minus, qm);
-        const Jacobian<double> dJ =
+        const Jacobian<double, Model> dJ =
             (poiJacobian(plus, poi) - poiJacobian(minus, poi)) / (2 * kStep);
-        const JointVector<double> fd = dJ.transpose() * y;
-        const JointVector<double> fd_linear = dJ.topRows<3>().transpose() * yv;
+        const JointVector<double, Model> fd = dJ.transpose() * y;
+        const JointVector<double, Model> fd_linear = dJ.template topRows<3>().transpose() * yv;
         worst = std::max(worst, (fd - C.col(i)).cwiseAbs().maxCoeff());
         worst_linear = std::max(worst_linear, (fd_linear - Cv.col(i)).cwiseAbs().maxCoeff());
       }
@@ -101,13 +110,15 @@ TEST(JacobianDerivative, ContractionIsTheDerivativeOfJTransposeY) {
   }
 }
 
-TEST(JacobianDerivative, JointsAfterAPoisFrameDoNotMoveItsJacobian) {
+TYPED_TEST(JacobianDerivative, JointsAfterAPoisFrameDoNotMoveItsJacobian) {
+  using Model = TypeParam;
+  constexpr int kDof = Model::kDof;
   std::mt19937 rng(3);
-  KinematicsData<double> data;
-  const JointVector<double> q = test::randomJoints(rng);
+  KinematicsData<double, Model> data;
+  const JointVector<double, Model> q = test::randomJoints<Model>(rng);
   forwardKinematics(data, q);
-  const int last = poiLastJoint(Poi::kElbow);
-  Jacobian<double> dJ;
+  const int last = poiLastJoint<Model>(Poi::kElbow);
+  Jacobian<double, Model> dJ;
   for (int i = last; i < kDof; ++i) {
     pointJacobianDerivative(data, last, poiPosition(data, testGrasp(), Poi::kElbow), i, dJ);
     EXPECT_EQ(dJ.cwiseAbs().maxCoeff(), 0.0);

@@ -1,4 +1,4 @@
-// The kinematics never touch the heap: an allocation counter sees zero
+// The kinematics of every model never touch the heap: an allocation counter sees zero
 // allocations and Eigen's runtime no-malloc guard (live: this file is built
 // without NDEBUG) stays silent, after one warm-up call.
 #include <gtest/gtest.h>
@@ -7,6 +7,7 @@
 
 #include "coop/kinematics.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/models.hpp"
 #include "support/random_joints.hpp"
 
 namespace coop {
@@ -16,13 +17,13 @@ namespace {
 #error "this test needs Eigen's asserts: build it without NDEBUG"
 #endif
 
-template <typename Scalar>
-Scalar runKinematics(const JointVector<Scalar>& q, KinematicsData<Scalar>& data,
+template <typename Scalar, typename Model>
+Scalar runKinematics(const JointVector<Scalar, Model>& q, KinematicsData<Scalar, Model>& data,
                      const Transform<Scalar>& grasp) {
   forwardKinematics(data, q);
-  Jacobian<Scalar> J;
+  Jacobian<Scalar, Model> J;
   objectJacobian(data, grasp, J);
-  LinearJacobian<Scalar> Jv;
+  LinearJacobian<Scalar, Model> Jv;
   Scalar sum = J.sum();
   for (const Poi poi : kAllPois) {
     poiLinearJacobian(data, grasp, poi, Jv);
@@ -36,20 +37,21 @@ Scalar runKinematics(const JointVector<Scalar>& q, KinematicsData<Scalar>& data,
   return sum + e.sum() + mean.p.sum() + logSO3(mean.R).sum();
 }
 
-template <typename Scalar>
+template <typename Scalar, typename Model>
 void expectNoAllocations() {
   std::mt19937 rng(1);
-  KinematicsData<Scalar> data;
+  KinematicsData<Scalar, Model> data;
   Transform<Scalar> grasp;
   grasp.p = Vec3<Scalar>(Scalar(0.17), Scalar(0), Scalar(0));
-  const JointVector<Scalar> warm = test::readyPose().cast<Scalar>();
+  const JointVector<Scalar, Model> warm = test::readyPose<Model>().template cast<Scalar>();
   ASSERT_TRUE(std::isfinite(runKinematics(warm, data, grasp)));
   Eigen::internal::set_is_malloc_allowed(false);
   test::AllocationScope scope;
   Scalar total = 0;
   for (int n = 0; n < 100; ++n) {
-    total +=
-        runKinematics(JointVector<Scalar>(test::randomJoints(rng).cast<Scalar>()), data, grasp);
+    total += runKinematics(
+        JointVector<Scalar, Model>(test::randomJoints<Model>(rng).template cast<Scalar>()), data,
+        grasp);
   }
   const std::size_t allocations = scope.count();
   Eigen::internal::set_is_malloc_allowed(true);
@@ -58,8 +60,14 @@ void expectNoAllocations() {
   EXPECT_TRUE(std::isfinite(total));
 }
 
-TEST(KinematicsNoHeap, DoubleMakesNoAllocation) { expectNoAllocations<double>(); }
-TEST(KinematicsNoHeap, FloatMakesNoAllocation) { expectNoAllocations<float>(); }
+template <typename Model>
+class KinematicsNoHeapOf : public ::testing::Test {};
+TYPED_TEST_SUITE(KinematicsNoHeapOf, test::AllModels, test::ModelName);
+
+TYPED_TEST(KinematicsNoHeapOf, DoubleMakesNoAllocation) {
+  expectNoAllocations<double, TypeParam>();
+}
+TYPED_TEST(KinematicsNoHeapOf, FloatMakesNoAllocation) { expectNoAllocations<float, TypeParam>(); }
 
 TEST(KinematicsNoHeap, TheGuardsAreLive) {
   // Negative controls: a dynamic Eigen matrix is seen by the counter and trips the guard.
