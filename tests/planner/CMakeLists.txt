@@ -3,22 +3,28 @@ coop_add_test(test_group_optim test_group_optim.cpp LIBS coop::planner)
 coop_add_test(test_planner_inputs test_planner_inputs.cpp LIBS coop::planner)
 coop_add_test(test_reference_interpolator test_reference_interpolator.cpp LIBS coop::planner)
 coop_add_test(test_joint_pd test_joint_pd.cpp LIBS coop::planner)
+coop_add_test(test_planner_limits test_planner_limits.cpp LIBS coop::planner)
 
 # No heap, with Eigen's runtime guard live (no NDEBUG) and NaN-initialised
-# matrices, one executable per scalar. -O0: the proof does not depend on
-# optimisation, and optimising the guarded planner (every Eigen assert live)
-# takes many minutes. Compiled by clang (cmake/CoopClangCompile.cmake: GCC takes
-# about 100 s per scalar, clang about 20). Host Release build only
-# (COOP_NO_HEAP_PROOFS, tests/CMakeLists.txt).
+# matrices, one executable per scalar and model (the iiwa in float is what its
+# Cortex-M4F image runs). -O0: the proof does not depend on optimisation, and
+# optimising the guarded planner (every Eigen assert live) takes many minutes.
+# Compiled by clang (cmake/CoopClangCompile.cmake: GCC takes about 100 s per
+# scalar, clang about 20). Host Release build only (COOP_NO_HEAP_PROOFS,
+# tests/CMakeLists.txt).
 if(COOP_NO_HEAP_PROOFS)
-  set(scalars double float)
-  set(suites PlannerNoHeapDouble PlannerNoHeapFloat)
-  foreach(scalar suite IN ZIP_LISTS scalars suites)
-    set(name test_planner_no_heap_${scalar})
+  set(names test_planner_no_heap_double test_planner_no_heap_float
+            test_planner_no_heap_iiwa14_double test_planner_no_heap_iiwa14_float)
+  set(scalars double float double float)
+  set(models PandaModel PandaModel Iiwa14Model Iiwa14Model)
+  set(suites PlannerNoHeapDouble PlannerNoHeapFloat PlannerNoHeapIiwa14Double
+             PlannerNoHeapIiwa14Float)
+  foreach(name scalar model suite IN ZIP_LISTS names scalars models suites)
     coop_add_test(${name} LIBS coop::firmware)
     target_compile_definitions(${name} PRIVATE EIGEN_RUNTIME_NO_MALLOC
                                                EIGEN_INITIALIZE_MATRICES_BY_NAN
                                                COOP_NO_HEAP_SCALAR=${scalar}
+                                               COOP_NO_HEAP_MODEL=${model}
                                                COOP_NO_HEAP_SUITE=${suite})
     coop_compile_with_clang(${name} test_planner_no_heap.cpp OPTIONS -UNDEBUG -O0)
   endforeach()
