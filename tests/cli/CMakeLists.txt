@@ -39,4 +39,13 @@ if(coop_cli_args)
   set_tests_properties(cli.convention PROPERTIES TIMEOUT 300)
 endif()
 
+# coop-robot --model: its choices, its default and a bad value.
+if(TARGET coop-robot)
+  add_test(NAME cli.coop_robot_model
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coop_robot_model.sh ${emulator}
+                   $<TARGET_FILE:coop-robot>)
+  set_tests_properties(cli.coop_robot_model PROPERTIES PASS_REGULAR_EXPRESSION "COOP ROBOT MODEL OK"
+                       TIMEOUT 60)
+endif()
+
 coop_add_test(test_cli test_cli.cpp LIBS coop::cli)

@@ -41,21 +41,23 @@ struct Options {
   std::string status_file;  // --status: a small JSON snapshot, rewritten every status_ms
   double status_ms = 100.0;
   std::string planner = coop::linux_target::kDefaultPlanner;
-  double horizon_s = 0.0;             // --horizon-s: planning horizon T_itr (0: the paper's 5 s)
-  int team_count = 0;                 // --team: the paper's set-up for this many robots
-  int team_index = 0;                 //   and this robot's place in it
-  double base[4] = {0, 0, 0, 0};      // w_T_b: x y z [m], yaw [rad]
-  double grasp[3] = {0, 0, 0};        // ee_T_obj translation [m]
-  double goal_offset[3] = {0, 0, 0};  // goal = initial object pose + offset [m]
-  double q0[7] = {0.0, -0.785398163, 0.0, -2.35619449, 0.0, 1.57079633, 0.785398163};
+  std::string model = coop::linux_target::kDefaultModel;
+  double horizon_s = 0.0;                // --horizon-s: planning horizon T_itr (0: the paper's 5 s)
+  int team_count = 0;                    // --team: the paper's set-up for this many robots
+  int team_index = 0;                    //   and this robot's place in it
+  double base[4] = {0, 0, 0, 0};         // w_T_b: x y z [m], yaw [rad]
+  double grasp[3] = {0, 0, 0};           // ee_T_obj translation [m]
+  double goal_offset[3] = {0, 0, 0};     // goal = initial object pose + offset [m]
+  double q0[7] = {0, 0, 0, 0, 0, 0, 0};  // --q0 (default: the model's ready pose)
+  bool q0_given = false;
 };
 
 /// Parses the command line into o. Returns the exit status when the program
 /// should stop (0 after --help/--version, 2 on misuse), nothing otherwise.
 std::optional<int> parseArgs(int argc, char** argv, Options& o) {
   coop::cli::App app("coop-robot",
-                      "One robot node of a coop team over UDP, against a kinematic stand-in\n"
-                      "of the arm (each cycle's joint reference becomes the next measured q).");
+                     "One robot node of a coop team over UDP, against a kinematic stand-in\n"
+                     "of the arm (each cycle's joint reference becomes the next measured q).");
   std::string hub;
   double team[2] = {0, 0};
   app.option("--hub", hub, "the hub's HOST:PORT").required().check([](const std::string& v) {
@@ -79,11 +81,16 @@ std::optional<int> parseArgs(int argc, char** argv, Options& o) {
       .range(0.01, 100000);
   app.numbers("--team", team, 2,
               "'N I': the paper's set-up for N robots (2: Section 5.1; more: on a circle),\n"
-              "this robot at index I (0-based): sets base and grasp");
-  app.numbers("--base", o.base, 4, "'X Y Z YAW' robot base in the world [m, rad] (default 0 0 0 0)");
+              "this robot at index I (0-based), every robot of this --model: sets base and grasp");
+  app.numbers("--base", o.base, 4,
+              "'X Y Z YAW' robot base in the world [m, rad] (default 0 0 0 0)");
   app.numbers("--grasp", o.grasp, 3, "'X Y Z' object origin in the TCP frame [m] (default 0 0 0)");
-  app.numbers("--goal-offset", o.goal_offset, 3, "'X Y Z' goal = initial object pose moved by this [m]");
-  app.numbers("--q0", o.q0, 7, "'Q1 ... Q7' initial joints [rad] (default: the ready pose)");
+  app.numbers("--goal-offset", o.goal_offset, 3,
+              "'X Y Z' goal = initial object pose moved by this [m]");
+  app.numbers("--q0", o.q0, 7,
+              "'Q1 ... Q7' initial joints [rad] (default: the model's ready pose q_mpb)");
+  app.option("--model", o.model, COOP_ROBOT_MODEL_HELP)
+      .choices({coop::PandaModel::kName, coop::Iiwa14Model::kName});
   app.option("--planner", o.planner, COOP_ROBOT_PLANNER_HELP).choices({"coop", "hold"});
   app.option("--horizon-s", o.horizon_s, "planning horizon T_itr [s] (default: the paper's 5)")
       .range(1e-3, 1000);
@@ -104,6 +111,7 @@ std::optional<int> parseArgs(int argc, char** argv, Options& o) {
     o.team_count = static_cast<int>(team[0]);
     o.team_index = static_cast<int>(team[1]);
   }
+  o.q0_given = app.given("--q0");
   return std::nullopt;
 }
 
@@ -192,9 +200,9 @@ int runRobot(const Options& o, Planner& planner,
         "px,py,pz,qw,qx,qy,qz(applied),ppx,ppy,ppz,pqw,pqx,pqy,pqz(proposed),q_ref_finite\n",
         o.id, nc.robot_session);
   }
-  std::fprintf(stderr, "coop-robot %d: session=%u hub=%s:%u local port %u planner=%s\n", o.id,
-               nc.robot_session, o.hub_host.c_str(), o.hub_port, transport.localPort(),
-               o.planner.c_str());
+  std::fprintf(stderr, "coop-robot %d: session=%u hub=%s:%u local port %u model=%s planner=%s\n",
+               o.id, nc.robot_session, o.hub_host.c_str(), o.hub_port, transport.localPort(),
+               o.model.c_str(), o.planner.c_str());
 
   Joints q = q_start;
   const auto period = static_cast<std::int64_t>(o.period_ms * 1e6);
@@ -270,6 +278,33 @@ int runRobot(const Options& o, Planner& planner,
   return 0;
 }
 
+/// Sets up this robot of arm Model (geometry, start, goal) and runs its planner.
+template <typename Model>
+int runModel(const Options& o, const coop::linux_target::SodiumAuthenticator& auth) {
+  coop::linux_target::RobotGeometry g;
+  g.w_T_b.R = coop::rotZ<double>(o.base[3]);
+  g.w_T_b.p = coop::Vec3<double>(o.base[0], o.base[1], o.base[2]);
+  g.ee_T_obj.p = coop::Vec3<double>(o.grasp[0], o.grasp[1], o.grasp[2]);
+  static_assert(Model::kDof == 7, "--q0 takes seven joints");
+  coop::JointVector<double, Model> q0;
+  for (int i = 0; i < Model::kDof; ++i)
+    q0(i) = o.q0_given ? o.q0[i] : Model::kQReady[static_cast<std::size_t>(i)];
+  coop::KinematicsData<double, Model> data;
+  coop::forwardKinematics(data, q0);
+  coop::Transform<double> w_T_goal = g.w_T_b * coop::objectPose(data, g.ee_T_obj);
+  if (o.team_count > 0) {
+    // The paper's set-up with every robot of this model.
+    std::array<coop::RobotSetup<double>, coop::kMaxRobots> team{};
+    coop::paperTeam<double, Model>(o.team_count, team, w_T_goal);
+    g.w_T_b = team[static_cast<std::size_t>(o.team_index)].w_T_b;
+    g.ee_T_obj = team[static_cast<std::size_t>(o.team_index)].ee_T_obj;
+  }
+  w_T_goal.p += coop::Vec3<double>(o.goal_offset[0], o.goal_offset[1], o.goal_offset[2]);
+  return coop::linux_target::withPlanner<Model>(o.planner, g, o.horizon_s, [&](auto& planner) {
+    return runRobot(o, planner, auth, w_T_goal, q0);
+  });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -289,23 +324,6 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
 
-  coop::linux_target::RobotGeometry g;
-  g.w_T_b.R = coop::rotZ<double>(o.base[3]);
-  g.w_T_b.p = coop::Vec3<double>(o.base[0], o.base[1], o.base[2]);
-  g.ee_T_obj.p = coop::Vec3<double>(o.grasp[0], o.grasp[1], o.grasp[2]);
-  coop::JointVector<double> q0;
-  for (int i = 0; i < 7; ++i) q0(i) = o.q0[i];
-  coop::KinematicsData<double> data;
-  coop::forwardKinematics(data, q0);
-  coop::Transform<double> w_T_goal = g.w_T_b * coop::objectPose(data, g.ee_T_obj);
-  if (o.team_count > 0) {
-    std::array<coop::RobotSetup<double>, coop::kMaxRobots> team{};
-    coop::paperTeam<double>(o.team_count, team, w_T_goal);
-    g.w_T_b = team[static_cast<std::size_t>(o.team_index)].w_T_b;
-    g.ee_T_obj = team[static_cast<std::size_t>(o.team_index)].ee_T_obj;
-  }
-  w_T_goal.p += coop::Vec3<double>(o.goal_offset[0], o.goal_offset[1], o.goal_offset[2]);
-  return coop::linux_target::withPlanner(o.planner, g, o.horizon_s, [&](auto& planner) {
-    return runRobot(o, planner, auth, w_T_goal, q0);
-  });
+  return coop::linux_target::withModel(
+      o.model, [&](auto model) { return runModel<decltype(model)>(o, auth); });
 }

@@ -3,14 +3,17 @@
 // proposes the object pose it measures and references the measured joints,
 // so the arm never moves; the protocol tests use it where planning time would
 // only slow them down. "coop" (the default) is the paper's LocalOptim /
-// GroupOptim with the paper's parameters.
+// GroupOptim with the paper's parameters. Each runs for one arm model
+// (--model): the Panda or the KUKA iiwa 14.
 
 #include <array>
 #include <cstdio>
 #include <string>
 
 #include "coop/kinematics/forward_kinematics.hpp"
+#include "coop/kinematics/iiwa14_model.hpp"
 #include "coop/kinematics/jacobian.hpp"
+#include "coop/kinematics/panda_model.hpp"
 #include "coop/kinematics/points_of_interest.hpp"
 #include "coop/node/planner_adapter.hpp"
 #include "coop/planner/obstacles.hpp"
@@ -23,8 +26,9 @@ struct RobotGeometry {
 };
 
 /// World-frame POIs (object, gripper, wrist, elbow) at q.
-inline std::array<Vec3<double>, 4> worldPois(const RobotGeometry& g, const JointVector<double>& q) {
-  KinematicsData<double> data;
+template <typename Model>
+std::array<Vec3<double>, 4> worldPois(const RobotGeometry& g, const JointVector<double, Model>& q) {
+  KinematicsData<double, Model> data;
   forwardKinematics(data, q);
   std::array<Vec3<double>, 4> out{};
   for (std::size_t i = 0; i < kAllPois.size(); ++i)
@@ -32,18 +36,19 @@ inline std::array<Vec3<double>, 4> worldPois(const RobotGeometry& g, const Joint
   return out;
 }
 
+template <typename Model>
 struct HoldPlanner {
   using Scalar = double;
-  using Joints = JointVector<double>;
+  using Joints = JointVector<double, Model>;
   RobotGeometry g;
 
   Status propose(const Joints& q, const Transform<double>&,
                  const ObstacleSet<double, kMaxObstacles>&, Transform<double>& w_T_obj_d0,
                  std::array<Vec3<double>, 4>& w_poi, std::uint8_t& flags) {
-    KinematicsData<double> data;
+    KinematicsData<double, Model> data;
     forwardKinematics(data, q);
     w_T_obj_d0 = g.w_T_b * objectPose(data, g.ee_T_obj);
-    w_poi = worldPois(g, q);
+    w_poi = worldPois<Model>(g, q);
     flags = 0;
     return Status::kOk;
   }
@@ -58,19 +63,33 @@ inline constexpr const char* kDefaultPlanner = "coop";
 #define COOP_ROBOT_PLANNER_HELP \
   "coop (LocalOptim/GroupOptim, default) or hold (network test double: never moves)"
 
-/// Calls f(planner) with the planner named `name` (horizon_s > 0 replaces the
-/// paper's planning horizon T_itr); 2 for an unknown name.
+inline constexpr const char* kDefaultModel = PandaModel::kName;
+#define COOP_ROBOT_MODEL_HELP \
+  "the arm: panda (Franka Emika Panda, default) or iiwa14 (KUKA LBR iiwa 14 R820)"
+
+/// Calls f(Model{}) for the arm model named `name` (a model's kName); 2 for
+/// an unknown name.
 template <typename F>
+int withModel(const std::string& name, F&& f) {
+  if (name == PandaModel::kName) return f(PandaModel{});
+  if (name == Iiwa14Model::kName) return f(Iiwa14Model{});
+  std::fprintf(stderr, "coop-robot: unknown model '%s'\n", name.c_str());
+  return 2;
+}
+
+/// Calls f(planner) with the planner named `name` for Model (horizon_s > 0
+/// replaces the paper's planning horizon T_itr); 2 for an unknown name.
+template <typename Model, typename F>
 int withPlanner(const std::string& name, const RobotGeometry& g, double horizon_s, F&& f) {
   if (name == "hold") {
-    HoldPlanner p{g};
+    HoldPlanner<Model> p{g};
     return f(p);
   }
   if (name == "coop") {
     // Large (workspace and results): static storage, not the stack.
-    Params<double> params;  // the paper's defaults
+    Params<double, Model> params;  // the paper's defaults, q_mpb the model's
     if (horizon_s > 0) params.T_itr = horizon_s;
-    static node::CoopPlanner<double> p(RobotSetup<double>{g.w_T_b, g.ee_T_obj}, params);
+    static node::CoopPlanner<double, Model> p(RobotSetup<double>{g.w_T_b, g.ee_T_obj}, params);
     return f(p);
   }
   std::fprintf(stderr, "coop-robot: unknown planner '%s'\n", name.c_str());
