@@ -49,6 +49,14 @@ if(NOT CMAKE_CROSSCOMPILING AND NOT COOP_SANITIZE)
                      obstacle_at_every_poi near_singularity near_joint_limits)
     set_tests_properties(embedded.host_cycle_constant_time PROPERTIES
                          PASS_REGULAR_EXPRESSION "CONSTANT TIME OK" TIMEOUT 300)
+    # The same proof for the iiwa 14 (its double planner is precompiled in
+    # coop::planner; the reference values stay the Panda's).
+    add_test(NAME embedded.host_cycle_constant_time_iiwa14
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference/callgrind_cycle.sh 1 ${COOP_VALGRIND}
+                     $<TARGET_FILE:coop-cycle-probe> --model iiwa14 paper_stick no_obstacle
+                     obstacle_at_every_poi near_singularity near_joint_limits)
+    set_tests_properties(embedded.host_cycle_constant_time_iiwa14 PROPERTIES
+                         PASS_REGULAR_EXPRESSION "CONSTANT TIME OK" TIMEOUT 300)
   endif()
 endif()
 

@@ -7,6 +7,19 @@ if(NOT COOP_TARGET_SCALAR)
   message(FATAL_ERROR "COOP_TARGET_SCALAR (double|float) comes from the toolchain file")
 endif()
 
+# The arm of the images: one build per model. The host reference values
+# (common/include/coop/targets/reference_values.hpp) are the Panda's; an
+# image of another model checks what holds without them (planner_image.cpp).
+set(COOP_MODEL "panda" CACHE STRING "Arm model of the bare-metal images (panda|iiwa14)")
+set_property(CACHE COOP_MODEL PROPERTY STRINGS panda iiwa14)
+if(COOP_MODEL STREQUAL "panda")
+  set(coop_model_type coop::PandaModel)
+elseif(COOP_MODEL STREQUAL "iiwa14")
+  set(coop_model_type coop::Iiwa14Model)
+else()
+  message(FATAL_ERROR "COOP_MODEL is '${COOP_MODEL}': expected panda or iiwa14")
+endif()
+
 # Startup, semihosting and console as objects, so the vector table is always linked.
 add_library(coop_cortexm_runtime OBJECT startup.cpp semihosting.cpp console.cpp markers.cpp)
 target_link_libraries(coop_cortexm_runtime PUBLIC coop::settings)
@@ -20,16 +33,27 @@ function(coop_add_image name)
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   set_target_properties(${name} PROPERTIES SUFFIX ".elf")
   target_compile_definitions(${name} PRIVATE COOP_TARGET_SCALAR=${COOP_TARGET_SCALAR}
-                                             ${arg_DEFINES})
+                                             COOP_TARGET_MODEL=${coop_model_type} ${arg_DEFINES})
   target_link_libraries(${name} PRIVATE coop_cortexm_runtime coop::targets coop::settings)
   target_link_options(${name} PRIVATE -T${coop_linker_script} --specs=nano.specs
                       -Wl,-Map=$<TARGET_FILE:${name}>.map)
   set_property(TARGET ${name} APPEND PROPERTY LINK_DEPENDS ${coop_linker_script})
 endfunction()
 
+# What the images check: the Panda's against the host's reference values,
+# another model's against what needs no reference (central differences,
+# its limits).
+if(COOP_MODEL STREQUAL "panda")
+  set(kinematics_check kinematics_matches_host)
+  set(cycle_check planner_cycle_matches_host)
+else()
+  set(kinematics_check kinematics_matches_differences_${COOP_MODEL})
+  set(cycle_check planner_cycle_within_limits_${COOP_MODEL})
+endif()
+
 coop_add_image(coop_kinematics_image kinematics_image.cpp)
-add_test(NAME cortex_m.kinematics_matches_host COMMAND coop_kinematics_image)
-set_tests_properties(cortex_m.kinematics_matches_host PROPERTIES TIMEOUT 60
+add_test(NAME cortex_m.${kinematics_check} COMMAND coop_kinematics_image)
+set_tests_properties(cortex_m.${kinematics_check} PROPERTIES TIMEOUT 60
                      PASS_REGULAR_EXPRESSION "PASS")
 
 # The two counting modes of count_instructions.sh (block lengths from in_asm,
@@ -76,17 +100,20 @@ if(NOT COOP_HAVE_PLANNER)
   return()
 endif()
 coop_add_image(coop_planner_image planner_image.cpp)
-add_test(NAME cortex_m.planner_cycle_matches_host COMMAND coop_planner_image)
-set_tests_properties(cortex_m.planner_cycle_matches_host PROPERTIES TIMEOUT 300
+add_test(NAME cortex_m.${cycle_check} COMMAND coop_planner_image)
+set_tests_properties(cortex_m.${cycle_check} PROPERTIES TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "PASS")
 coop_add_memory_test(coop_planner_image 16384 65536)
 # Constant time (issue 6 asks it of the M7; the M4F's counts are the
 # README's figures for that target). The ceiling holds the cycle to 2 % above
-# the README's figure (M7 14.65 M, M4F 14.11 M instructions): GCC's inlining
+# the README's figure (M7 14.65 M, M4F 14.11 M instructions; the iiwa 14's
+# M7 image 14.72 M): GCC's inlining
 # across the image is fragile, and an unrelated header change once added 9 %
 # to the M7 cycle unnoticed. Lower it with the README when the cycle gets cheaper.
 if(COOP_TARGET_SCALAR STREQUAL "float")
   set(cycle_ceiling 14400000)
+elseif(COOP_MODEL STREQUAL "iiwa14")
+  set(cycle_ceiling 15020000)
 else()
   set(cycle_ceiling 14950000)
 endif()

@@ -1,16 +1,22 @@
 // Test image 2: robot 1's coordinated cycle (LocalOptim, agreement with a
 // fixed proposal of robot 2, GroupOptim) on the paper's set-up and on the
-// constant-time scenarios, in COOP_TARGET_SCALAR, checked against the host's
-// double results. Prints the results, the planner objects' sizes and the
+// constant-time scenarios, in COOP_TARGET_SCALAR for the arm COOP_TARGET_MODEL,
+// checked against the host's double results (the Panda's: the committed
+// reference values are its only ones; an image for another model checks that
+// every phase succeeds with finite joints inside the model's limits, and
+// prints how closely GroupOptim holds the agreed object pose). Prints the
+// results, the planner objects' sizes and the
 // stack high-water mark; brackets every phase with coopMeasureBegin/End for
 // count_instructions.sh. Exit status 0 when every scenario is within tolerance.
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "console.hpp"
 #include "coop/targets/compare.hpp"
 #include "coop/targets/coordinated_cycle.hpp"
+#include "coop/targets/cycle_checks.hpp"
 #include "coop/targets/reference_values.hpp"
 #include "markers.hpp"
 #include "startup.hpp"
@@ -19,9 +25,11 @@ namespace {
 
 using coop::cortexm::console;
 using Scalar = COOP_TARGET_SCALAR;
-using State = coop::targets::CycleState<Scalar>;
+using Model = COOP_TARGET_MODEL;
+using State = coop::targets::CycleState<Scalar, Model>;
 constexpr bool kIsDouble = sizeof(Scalar) == sizeof(double);
-constexpr std::size_t kValues = coop::targets::cycleValueCount();
+constexpr bool kHasReference = std::is_same_v<Model, coop::PandaModel>;
+constexpr std::size_t kValues = coop::targets::cycleValueCount<Model>();
 // Issue 6: double targets reproduce the host to 1e-9 rad, float within 1e-3
 // rad. A float target is compared with the host's float run of the same
 // planner (kCycleValuesFloat); the planner's own float-vs-double difference is
@@ -72,7 +80,12 @@ void printObject(const char* name, std::size_t bytes) {
 }  // namespace
 
 int imageMain() {
-  console().text("planner image, scalar = ").text(kIsDouble ? "double" : "float").newline();
+  console()
+      .text("planner image, scalar = ")
+      .text(kIsDouble ? "double" : "float")
+      .text(", model = ")
+      .text(Model::kName)
+      .newline();
   printObject("Params", sizeof(g_state.params));
   printObject("RobotSetup", sizeof(g_state.setup));
   printObject("PlannerWorkspace", sizeof(g_state.workspace));
@@ -93,16 +106,21 @@ int imageMain() {
     const coop::targets::CycleStatus st = coop::targets::runCycle(g_state, probe);
     coop::targets::flattenCycle(g_state, g_values);
 
-    const auto& expected = referenceCycle(i);
-    static_assert(coop::targets::reference::kCycleValues[0].size() == kValues,
-                  "reference header out of date");
     double joint_diff = 0.0;
-    for (std::size_t k = 0; k < kValues; ++k) {
-      if (!coop::targets::isJointValue(k)) continue;
-      const double d = coop::targets::maxAbsDifference(&g_values[k], &expected[k], 1);
-      if (d > joint_diff) joint_diff = d;
+    double any_diff = 0.0;
+    if constexpr (kHasReference) {
+      const auto& expected = referenceCycle(i);
+      static_assert(coop::targets::reference::kCycleValues[0].size() == kValues,
+                    "reference header out of date");
+      for (std::size_t k = 0; k < kValues; ++k) {
+        if (!coop::targets::isJointValue<Model>(k)) continue;
+        const double d = coop::targets::maxAbsDifference(&g_values[k], &expected[k], 1);
+        if (d > joint_diff) joint_diff = d;
+      }
+      any_diff = coop::targets::maxAbsDifference(g_values, expected.data(), kValues);
+    } else if (!coop::targets::jointsInsideLimits(g_state)) {
+      joint_diff = HUGE_VAL;  // no reference: the limits and finiteness are the check
     }
-    const double any_diff = coop::targets::maxAbsDifference(g_values, expected.data(), kValues);
     const bool ok = st.ok() && joint_diff <= kJointTolerance;
     all_ok = all_ok && ok;
     if (joint_diff > worst_joint) worst_joint = joint_diff;
@@ -122,22 +140,34 @@ int imageMain() {
     printPosition("w_T_obj_d0", &g_values[7]);
     printPosition("w_T_obj_d ", &g_values[19]);
     printJoints("q_d ", &g_values[31]);
-    console()
-        .text("  max |target - host|: joints ")
-        .scientific(joint_diff, 3)
-        .text(" rad, all ")
-        .scientific(any_diff, 3)
-        .text(ok ? "  ok" : "  FAILED")
-        .newline();
+    if constexpr (kHasReference) {
+      console()
+          .text("  max |target - host|: joints ")
+          .scientific(joint_diff, 3)
+          .text(" rad, all ")
+          .scientific(any_diff, 3);
+    } else {
+      console()
+          .text("  joints finite and inside the limits: ")
+          .text(joint_diff == 0.0 ? "yes" : "NO")
+          .text(", |w_T_obj(q_d) - w_T_obj_d|: ")
+          .scientific(coop::targets::heldPoseError(g_state), 3)
+          .text(" m");
+    }
+    console().text(ok ? "  ok" : "  FAILED").newline();
   }
-  console()
-      .text("worst |target - host| joints ")
-      .scientific(worst_joint, 3)
-      .text(" rad (tolerance ")
-      .scientific(kJointTolerance, 1)
-      .text("), all values ")
-      .scientific(worst_any, 3)
-      .newline();
+  if constexpr (kHasReference) {
+    console()
+        .text("worst |target - host| joints ")
+        .scientific(worst_joint, 3)
+        .text(" rad (tolerance ")
+        .scientific(kJointTolerance, 1)
+        .text("), all values ")
+        .scientific(worst_any, 3)
+        .newline();
+  } else {
+    console().text("no host reference for model ").text(Model::kName).newline();
+  }
   coop::cortexm::printStackFigures();
   console().text(all_ok ? "PASS" : "FAIL").newline();
   return all_ok ? 0 : 1;

@@ -1,5 +1,6 @@
-// coop-cycle-probe [--segments] SCENARIO|all: runs robot 1's coordinated
-// cycle of one CycleScenario (or of each in turn) once per scenario.
+// coop-cycle-probe [--model panda|iiwa14] [--segments] SCENARIO|all: runs
+// robot 1's coordinated cycle of one CycleScenario (or of each in turn) once
+// per scenario, for the Panda (default) or the iiwa 14.
 //   valgrind --tool=callgrind --toggle-collect=coopHostCycle coop-cycle-probe NAME
 // counts the host instructions of exactly one cycle (callgrind_cycle.sh).
 // With --segments each phase is bracketed by coopMeasureBegin/End and
@@ -35,30 +36,47 @@ struct SegmentProbe {
   void end() { coopMeasureEnd(); }
 };
 
-coop::targets::CycleState<double> g_state;
+coop::targets::CycleState<double, coop::PandaModel> g_panda;
+coop::targets::CycleState<double, coop::Iiwa14Model> g_iiwa14;
+bool g_is_iiwa14 = false;
 bool g_segments = false;
 const char* g_name = "";
+
+template <typename Model>
+int runOneCycle(coop::targets::CycleState<double, Model>& state) {
+  if (g_segments) {
+    SegmentProbe probe;
+    probe.scenario = g_name;
+    return coop::targets::runCycle(state, probe).ok() ? 0 : 1;
+  }
+  NoProbe probe;
+  return coop::targets::runCycle(state, probe).ok() ? 0 : 1;
+}
 
 }  // namespace
 
 extern "C" __attribute__((noinline)) int coopHostCycle() {
-  if (g_segments) {
-    SegmentProbe probe;
-    probe.scenario = g_name;
-    return coop::targets::runCycle(g_state, probe).ok() ? 0 : 1;
-  }
-  NoProbe probe;
-  return coop::targets::runCycle(g_state, probe).ok() ? 0 : 1;
+  return g_is_iiwa14 ? runOneCycle(g_iiwa14) : runOneCycle(g_panda);
 }
 
 int main(int argc, char** argv) {
   int arg = 1;
+  if (arg + 1 < argc && std::strcmp(argv[arg], "--model") == 0) {
+    g_is_iiwa14 = std::strcmp(argv[arg + 1], coop::Iiwa14Model::kName) == 0;
+    if (!g_is_iiwa14 && std::strcmp(argv[arg + 1], coop::PandaModel::kName) != 0) {
+      std::fprintf(stderr, "coop-cycle-probe: unknown model '%s'\n", argv[arg + 1]);
+      return 2;
+    }
+    arg += 2;
+  }
   if (arg < argc && std::strcmp(argv[arg], "--segments") == 0) {
     g_segments = true;
     ++arg;
   }
   if (arg + 1 != argc) {
-    std::fprintf(stderr, "usage: coop-cycle-probe [--segments] SCENARIO|all\nscenarios:");
+    std::fprintf(stderr,
+                 "usage: coop-cycle-probe [--model panda|iiwa14] [--segments] SCENARIO|all\n"
+                 "scenarios:");
     for (const auto s : coop::targets::kAllCycleScenarios) {
       std::fprintf(stderr, " %s", coop::targets::toString(s));
     }
@@ -71,10 +89,14 @@ int main(int argc, char** argv) {
   for (const auto s : coop::targets::kAllCycleScenarios) {
     g_name = coop::targets::toString(s);
     if (!all && std::strcmp(argv[arg], g_name) != 0) continue;
-    coop::targets::prepareCycle(s, g_state);
+    if (g_is_iiwa14) {
+      coop::targets::prepareCycle(s, g_iiwa14);
+    } else {
+      coop::targets::prepareCycle(s, g_panda);
+    }
     const int rc = coopHostCycle();
-    std::printf("%s: %s, q_d[0] = %.9f rad\n", g_name, rc == 0 ? "ok" : "planner error",
-                static_cast<double>(g_state.group.q_d(0)));
+    const double q_d0 = g_is_iiwa14 ? g_iiwa14.group.q_d(0) : g_panda.group.q_d(0);
+    std::printf("%s: %s, q_d[0] = %.9f rad\n", g_name, rc == 0 ? "ok" : "planner error", q_d0);
     ++ran;
     failed += rc;
   }

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstddef>
+#include <type_traits>
 
 #include "coop/planner.hpp"
 #include "coop/targets/paper_scenario.hpp"
@@ -70,6 +71,26 @@ Transform<Scalar> fixedSecondProposal() {
   return t;
 }
 
+/// The near_joint_limits start: every joint within 0.05 rad of a limit, the
+/// upper one but for joints 3 and 7. The Panda keeps the values its reference
+/// was computed with; another model sits 0.04 rad inside its own limits.
+template <typename Scalar, typename Model>
+JointVector<Scalar, Model> nearJointLimits() {
+  JointVector<Scalar, Model> q;
+  if constexpr (std::is_same_v<Model, PandaModel>) {
+    q << Scalar(2.85), Scalar(1.72), Scalar(-2.85), Scalar(-0.11), Scalar(2.85), Scalar(3.71),
+        Scalar(-2.85);
+  } else {
+    constexpr double kInside = 0.04;  // [rad]
+    for (int i = 0; i < Model::kDof; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const bool lower = i == 2 || i == 6;
+      q(i) = Scalar(lower ? Model::kQMin[k] + kInside : Model::kQMax[k] - kInside);
+    }
+  }
+  return q;
+}
+
 /// Fills the inputs of robot 1's cycle for a scenario (planner scratch untouched).
 template <typename Scalar, typename Model = PandaModel>
 void prepareCycle(CycleScenario scenario, CycleState<Scalar, Model>& s) {
@@ -105,8 +126,7 @@ void prepareCycle(CycleScenario scenario, CycleState<Scalar, Model>& s) {
           Scalar(0.785);
       break;
     case CycleScenario::kNearJointLimits:
-      s.q_now << Scalar(2.85), Scalar(1.72), Scalar(-2.85), Scalar(-0.11), Scalar(2.85),
-          Scalar(3.71), Scalar(-2.85);
+      s.q_now = nearJointLimits<Scalar, Model>();
       break;
   }
   s.proposals.clear();
