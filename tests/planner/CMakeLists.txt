@@ -45,4 +45,8 @@ if(COOP_VALGRIND AND NOT COOP_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
            COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:fast_solver_instructions>
                    -D VALGRIND=${COOP_VALGRIND} -D OUT=${CMAKE_CURRENT_BINARY_DIR}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/fast_solver_instructions.cmake)
+  add_test(NAME fast_solver_instructions_iiwa14
+           COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:fast_solver_instructions>
+                   -D VALGRIND=${COOP_VALGRIND} -D OUT=${CMAKE_CURRENT_BINARY_DIR} -D MODEL=iiwa14
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/fast_solver_instructions.cmake)
 endif()

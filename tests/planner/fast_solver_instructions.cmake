@@ -3,15 +3,17 @@
 # count depends on the input by more than 1 % (it should not at all: fixed
 # iterations, every trial evaluated). Variant d: GroupOptim on its damped path,
 # which must not cost more than the stated worst case (the undamped path plus
-# the polish of a damped result, variant p).
-# -D EXE=... -D VALGRIND=... -D OUT=dir
+# the polish of a damped result, variant p). With -D MODEL=iiwa14 the iiwa 14
+# runs instead, and only the input-independence of the count is checked (the
+# damped start and the polish variants are the Panda's).
+# -D EXE=... -D VALGRIND=... -D OUT=dir [-D MODEL=iiwa14]
 
 # Sets `var` to callgrind's count of the functions matching `fn` in `EXE variant`.
 function(count_instructions fn variant var)
-  set(file ${OUT}/callgrind.${fn}.${variant}.out)
+  set(file ${OUT}/callgrind.${fn}.${variant}${MODEL}.out)
   execute_process(
     COMMAND ${VALGRIND} --tool=callgrind --callgrind-out-file=${file} --collect-atstart=no
-            "--toggle-collect=*${fn}*" ${EXE} ${variant}
+            "--toggle-collect=*${fn}*" ${EXE} ${variant} ${MODEL}
     RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "valgrind failed (${rc}): ${err}")
@@ -22,7 +24,11 @@ function(count_instructions fn variant var)
   set(${var} ${count} PARENT_SCOPE)
 endfunction()
 
-foreach(variant 0 5 d)
+set(variants 0 5 d)
+if(MODEL)
+  set(variants 0 5)
+endif()
+foreach(variant IN LISTS variants)
   foreach(fn fastLocalOptim fastGroupOptim)
     count_instructions(${fn} ${variant} count_${fn}_${variant})
     message(STATUS "fast solver ${fn}, obstacle variant ${variant}: ${count_${fn}_${variant}} "
@@ -40,6 +46,9 @@ foreach(fn fastLocalOptim fastGroupOptim)
   endif()
   message(STATUS "worst case of ${fn}: ${count_${fn}_0} instructions (variation ${diff})")
 endforeach()
+if(MODEL)
+  return()
+endif()
 # The undamped path's worst case adds the polish of a result that came out damped.
 count_instructions(countedPolish p polish)
 math(EXPR worst "${count_fastGroupOptim_0} + ${polish}")

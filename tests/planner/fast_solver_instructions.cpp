@@ -6,7 +6,12 @@
 // (joint 4 at -0.4 rad, the agreement 5 cm away), where it takes the damped path;
 // "p" also runs the polish of an undamped result that came out damped
 // (detail::polishFixedPoint, kFastGroupPolishIterations), to add to the count.
+// A second argument "iiwa14" runs the iiwa 14 instead of the Panda (its own
+// paper set-up; the obstacle variants only: the damped start and the polish
+// are the Panda's worst-case accounting).
 #include <cstdio>
+#include <cstring>
+#include <type_traits>
 
 #include "coop/planner.hpp"
 
@@ -22,29 +27,39 @@ __attribute__((noinline)) bool countedPolish(const coop::RobotSetup<double>& rob
 }
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+template <typename Model>
+int run(int argc, char** argv) {
   using namespace coop;
+  constexpr bool kPanda = std::is_same_v<Model, PandaModel>;
   std::array<RobotSetup<double>, kMaxRobots> robots{};
   Transform<double> w_T_obj;
-  paperTeam<double>(2, robots, w_T_obj);
-  Params<double> p;
+  paperTeam<double, Model>(2, robots, w_T_obj);
+  Params<double, Model> p;
   p.obstacle_law = ObstacleLaw::kSmooth;
   p.solver = Solver::kFast;
-  const JointVector<double> q = Params<double>::readyPose();
-  KinematicsData<double> kin;
+  const JointVector<double, Model> q = Params<double, Model>::readyPose();
+  KinematicsData<double, Model> kin;
   forwardKinematics(kin, q);
   ObstacleSet<double> obstacles;
   const bool digit = argc > 1 && argv[1][0] >= '0' && argv[1][0] <= '9';
   const double dz = digit ? 0.10 + 0.01 * (argv[1][0] - '0') : 0.10;
-  (void)obstacles.push(Obstacle<double>::point(
-      robots[0].w_T_b.act(kin.frames[std::size_t(PandaModel::kWristFrame)].p) +
-      Vec3<double>(0.05, 0.0, dz)));
-  static PlannerWorkspace<double> ws;
-  LocalResult<double> local;
-  GroupResult<double> group;
+  (void)obstacles.push(
+      Obstacle<double>::point(robots[0].w_T_b.act(kin.frames[std::size_t(Model::kWristFrame)].p) +
+                              Vec3<double>(0.05, 0.0, dz)));
+  static PlannerWorkspace<double, Model> ws;
+  LocalResult<double, Model> local;
+  GroupResult<double, Model> group;
   const Status a = localOptim(robots[0], p, ws, q, w_T_obj, obstacles, local);
   Status b = Status::kOk;
-  if (argc > 1 && argv[1][0] == 'd') {
+  if (!kPanda && argc > 1 && !digit) {
+    std::printf("variant %s is the Panda's only\n", argv[1]);
+    return 2;
+  }
+  if constexpr (!kPanda) {
+    b = groupOptim(robots[0], p, ws, q, local.w_T_obj_d0, obstacles, group);
+  } else if (argc > 1 && argv[1][0] == 'd') {
     JointVector<double> q_stretched;
     q_stretched << 0.0, 0.5, 0.0, -0.4, 0.0, 1.0, 0.785;
     forwardKinematics(kin, q_stretched);
@@ -56,13 +71,25 @@ int main(int argc, char** argv) {
   } else {
     b = groupOptim(robots[0], p, ws, q, local.w_T_obj_d0, obstacles, group);
   }
-  if (argc > 1 && argv[1][0] == 'p') {
-    detail::prepare(p, robots[0], obstacles, ws);
-    JointVector<double> q_polished = group.q_d;
-    (void)countedPolish(robots[0], p, ws, robots[0].w_T_b.inverse() * local.w_T_obj_d0, q_polished);
-    std::printf("polish moved the result by %.3g rad\n", (q_polished - group.q_d).norm());
+  if constexpr (kPanda) {
+    if (argc > 1 && argv[1][0] == 'p') {
+      detail::prepare(p, robots[0], obstacles, ws);
+      JointVector<double> q_polished = group.q_d;
+      (void)countedPolish(robots[0], p, ws, robots[0].w_T_b.inverse() * local.w_T_obj_d0,
+                          q_polished);
+      std::printf("polish moved the result by %.3g rad\n", (q_polished - group.q_d).norm());
+    }
   }
   std::printf("local %s (%d iterations), group %s (%d iterations)\n", toString(a),
               local.convergence.steps, toString(b), group.convergence.steps);
   return a == Status::kOk && b == Status::kOk ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc > 2 && std::strcmp(argv[2], coop::Iiwa14Model::kName) == 0) {
+    return run<coop::Iiwa14Model>(argc, argv);
+  }
+  return run<coop::PandaModel>(argc, argv);
 }
