@@ -8,6 +8,7 @@
 
 #include <sys/stat.h>
 
+#include "coop/kinematics/iiwa14_model.hpp"
 #include "coop/planner/agreement.hpp"
 #include "coop/planner/paper_setup.hpp"
 #include "loopback_harness.hpp"
@@ -22,13 +23,20 @@ constexpr unsigned kFault = wire::agreement_flags::kFault;
 /// Options of robot `index` of a team. The protocol tests use the hold
 /// planner (the network is under test, not the planner); the clean team runs
 /// use the paper's planner so that the object really moves.
-std::vector<std::string> robotArgs(int index, const char* planner = "hold", int team = 0) {
+/// `models`: with a team, every robot's arm model (--team-models; empty: all Pandas).
+std::vector<std::string> robotArgs(int index, const char* planner = "hold", int team = 0,
+                                   const std::vector<std::string>& models = {}) {
   static const char* kBases[] = {"0 0 0 0", "1.2 0 0 3.14159265", "0.6 -0.9 0 1.57079633"};
   std::vector<std::string> a{"--period-ms", "10", "--deadline-ms", "8",
                              "--hold-ms",   "60", "--planner",     planner};
   if (team > 0) {
     a.insert(a.end(), {"--team", std::to_string(team) + " " + std::to_string(index),
                        "--goal-offset", "0.05 0 0.05"});
+    if (!models.empty()) {
+      std::string list;
+      for (const std::string& m : models) list += (list.empty() ? "" : ",") + m;
+      a.insert(a.end(), {"--team-models", list});
+    }
   } else {
     a.insert(a.end(), {"--base", kBases[index % 3]});
   }
@@ -135,7 +143,7 @@ constexpr long kCleanCycles = 150;
 constexpr const char* kCleanPlanner = "hold";
 #endif
 
-void runCleanTeam(int robots) {
+void runCleanTeam(int robots, const std::vector<std::string>& models = {}) {
   Workspace ws;
   std::string ids;
   for (int i = 0; i < robots; ++i) ids += (i ? "," : "") + std::to_string(i + 2);
@@ -145,7 +153,7 @@ void runCleanTeam(int robots) {
   for (int i = 0; i < robots; ++i)
     procs.push_back(std::make_unique<RobotProcess>(ws, "robot" + std::to_string(i + 2), i + 2,
                                                    hub.port(), kCleanCycles,
-                                                   robotArgs(i, kCleanPlanner, robots)));
+                                                   robotArgs(i, kCleanPlanner, robots, models)));
   for (auto& p : procs) EXPECT_EQ(p->wait(60000), 0) << p->log();
   hub.stop();
   RunLogs logs;
@@ -178,8 +186,13 @@ void runCleanTeam(int robots) {
 #ifdef NDEBUG
   // The paper's planner carried the object toward the goal (initial pose + (0.05, 0, 0.05)).
   std::array<RobotSetup<double>, kMaxRobots> setups{};
+  std::array<Transform<double>, kMaxRobots> b_T_ee{};
+  for (std::size_t r = 0; r < b_T_ee.size(); ++r) {
+    const bool iiwa = r < models.size() && models[r] == Iiwa14Model::kName;
+    b_T_ee[r] = iiwa ? readyTcp<double, Iiwa14Model>() : readyTcp<double, PandaModel>();
+  }
   Transform<double> w_T_obj0;
-  paperTeam<double>(robots, setups, w_T_obj0);
+  paperTeamOfTcps(robots, b_T_ee, setups, w_T_obj0);
   const Vec3<double> goal = w_T_obj0.p + Vec3<double>(0.05, 0.0, 0.05);
   const PoseText& last = logs.robots[0].rows.back().applied;
   EXPECT_LT((Vec3<double>(last[0], last[1], last[2]) - goal).norm(),
@@ -212,6 +225,9 @@ TEST(Loopback, HubRefusesToStartWithAGroupReadableKeyAndSaysWhy) {
 TEST(Loopback, HubAndTwoRobotsAgreeOnTheMean) { runCleanTeam(2); }
 
 TEST(Loopback, HubAndThreeRobotsAgreeOnTheMean) { runCleanTeam(3); }
+
+// A mixed team: the hub sees task-space poses only, whatever the arm.
+TEST(Loopback, APandaAndAnIiwaAgreeOnTheMean) { runCleanTeam(2, {"panda", "iiwa14"}); }
 
 TEST(Loopback, LossDuplicationAndReorderingNeverApplyAStaleAgreement) {
   Workspace ws;

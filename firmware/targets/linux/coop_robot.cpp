@@ -3,6 +3,7 @@
 // the loopback integration tests; the MuJoCo simulator drives the same node.
 //
 // usage: coop-robot --hub HOST:PORT --id N --key FILE [options]   (see --help)
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -12,6 +13,7 @@
 #include <ctime>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "coop/cli/cli.hpp"
 #include "coop/kinematics/forward_kinematics.hpp"
@@ -45,6 +47,7 @@ struct Options {
   double horizon_s = 0.0;                // --horizon-s: planning horizon T_itr (0: the paper's 5 s)
   int team_count = 0;                    // --team: the paper's set-up for this many robots
   int team_index = 0;                    //   and this robot's place in it
+  std::vector<std::string> team_models;  // --team-models: every robot's model (mixed teams)
   double base[4] = {0, 0, 0, 0};         // w_T_b: x y z [m], yaw [rad]
   double grasp[3] = {0, 0, 0};           // ee_T_obj translation [m]
   double goal_offset[3] = {0, 0, 0};     // goal = initial object pose + offset [m]
@@ -89,6 +92,10 @@ std::optional<int> parseArgs(int argc, char** argv, Options& o) {
               "'X Y Z' goal = initial object pose moved by this [m]");
   app.numbers("--q0", o.q0, 7,
               "'Q1 ... Q7' initial joints [rad] (default: the model's ready pose q_mpb)");
+  std::string team_models;
+  app.option("--team-models", team_models,
+             "'M1,...,MN': with --team, the model of every robot of the team in order\n"
+             "(a mixed team, e.g. panda,iiwa14; default: all of this --model)");
   app.option("--model", o.model, COOP_ROBOT_MODEL_HELP)
       .choices({coop::PandaModel::kName, coop::Iiwa14Model::kName});
   app.option("--planner", o.planner, COOP_ROBOT_PLANNER_HELP).choices({"coop", "hold"});
@@ -110,6 +117,27 @@ std::optional<int> parseArgs(int argc, char** argv, Options& o) {
       return app.fail("--team: expected 'N I' with N in 2..8 and I in 0..N-1");
     o.team_count = static_cast<int>(team[0]);
     o.team_index = static_cast<int>(team[1]);
+  }
+  if (app.given("--team-models")) {
+    if (o.team_count == 0) return app.fail("--team-models: needs --team");
+    std::size_t start = 0;
+    while (start <= team_models.size()) {
+      const std::size_t comma = std::min(team_models.find(',', start), team_models.size());
+      o.team_models.push_back(team_models.substr(start, comma - start));
+      start = comma + 1;
+    }
+    if (o.team_models.size() != static_cast<std::size_t>(o.team_count))
+      return app.fail("--team-models: expected " + std::to_string(o.team_count) +
+                      " comma-separated models (one per robot of --team)");
+    for (const std::string& m : o.team_models) {
+      if (m != coop::PandaModel::kName && m != coop::Iiwa14Model::kName)
+        return app.fail("--team-models: '" + m + "' is not a model (panda, iiwa14)");
+    }
+    const std::string& mine = o.team_models[static_cast<std::size_t>(o.team_index)];
+    if (!app.given("--model")) o.model = mine;
+    if (o.model != mine)
+      return app.fail("--team-models: robot " + std::to_string(o.team_index) + " is " + mine +
+                      ", not " + o.model + " (--model)");
   }
   o.q0_given = app.given("--q0");
   return std::nullopt;
@@ -293,9 +321,19 @@ int runModel(const Options& o, const coop::linux_target::SodiumAuthenticator& au
   coop::forwardKinematics(data, q0);
   coop::Transform<double> w_T_goal = g.w_T_b * coop::objectPose(data, g.ee_T_obj);
   if (o.team_count > 0) {
-    // The paper's set-up with every robot of this model.
+    // The paper's set-up, every robot at its own model's ready pose
+    // (--team-models; by default all of this model).
+    std::array<coop::Transform<double>, coop::kMaxRobots> b_T_ee{};
+    for (int r = 0; r < o.team_count; ++r) {
+      const auto k = static_cast<std::size_t>(r);
+      if (o.team_models.empty()) {
+        b_T_ee[k] = coop::readyTcp<double, Model>();
+      } else if (!coop::linux_target::readyTcpOf(o.team_models[k], b_T_ee[k])) {
+        return 2;
+      }
+    }
     std::array<coop::RobotSetup<double>, coop::kMaxRobots> team{};
-    coop::paperTeam<double, Model>(o.team_count, team, w_T_goal);
+    coop::paperTeamOfTcps(o.team_count, b_T_ee, team, w_T_goal);
     g.w_T_b = team[static_cast<std::size_t>(o.team_index)].w_T_b;
     g.ee_T_obj = team[static_cast<std::size_t>(o.team_index)].ee_T_obj;
   }

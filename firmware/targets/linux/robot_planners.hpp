@@ -17,6 +17,7 @@
 #include "coop/kinematics/points_of_interest.hpp"
 #include "coop/node/planner_adapter.hpp"
 #include "coop/planner/obstacles.hpp"
+#include "coop/planner/paper_setup.hpp"
 
 namespace coop::linux_target {
 
@@ -75,6 +76,15 @@ int withModel(const std::string& name, F&& f) {
   if (name == Iiwa14Model::kName) return f(Iiwa14Model{});
   std::fprintf(stderr, "coop-robot: unknown model '%s'\n", name.c_str());
   return 2;
+}
+
+/// b_T_ee of the arm model named `name` at its ready pose; false for an
+/// unknown name. For the paper's set-up of a mixed team (--team-models).
+inline bool readyTcpOf(const std::string& name, Transform<double>& b_T_ee) {
+  return withModel(name, [&](auto model) {
+           b_T_ee = readyTcp<double, decltype(model)>();
+           return 0;
+         }) == 0;
 }
 
 /// Calls f(planner) with the planner named `name` for Model (horizon_s > 0
