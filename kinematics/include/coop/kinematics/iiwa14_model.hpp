@@ -13,11 +13,9 @@
 //
 // Limits: the same data sheet (position: A1, A3, A5 +-170 deg, A2, A4, A6
 // +-120 deg, A7 +-175 deg; speed: 85, 85, 100, 75, 130, 135, 135 deg/s).
-// KUKA publishes no acceleration limits: kQddotMax is our estimate, each
-// axis reaching its top speed in about 0.15 s (the Panda's order), used only
-// by the reference interpolator. A third of that (an earlier estimate) made
-// the iiwa's references arrive late in the mixed team's paper routine
-// (coop-sim: 13 % of the uncoordinated peak tension instead of 3.3 %).
+// KUKA publishes no acceleration limits: kQddotMax is our conservative
+// estimate (about a third of the Panda's), used only by the reference
+// interpolator.
 //
 // Tool: a parallel gripper of the Robotiq 2F-85 class on the media flange,
 // TCP 0.15 m beyond the flange on its z axis, no yaw (our choice; a real
@@ -62,7 +60,7 @@ struct Iiwa14Model {
   static constexpr std::array<double, kDof> kQdotMax{85 * kDeg,  85 * kDeg,  100 * kDeg, 75 * kDeg,
                                                      130 * kDeg, 135 * kDeg, 135 * kDeg};
   /// Acceleration limits [rad/s^2]: an estimate (see the file comment).
-  static constexpr std::array<double, kDof> kQddotMax{10.0, 10.0, 12.0, 9.0, 15.0, 16.0, 16.0};
+  static constexpr std::array<double, kDof> kQddotMax{5.0, 2.5, 3.5, 4.0, 5.0, 6.5, 6.5};
 
   /// q_mpb: the pose of largest manipulability sqrt(det(J J^T)) of the TCP
   /// Jacobian among the in-plane poses (A1 = A3 = A5 = A7 = 0) whose gripper
