@@ -233,8 +233,8 @@ Scenario parseScenario(const json& doc) {
   }
   const json no_params = json::object();
   const json& params = doc.contains("params") ? doc["params"] : no_params;
-  if (has_model[0]) parseParams(params, s.panda_params);
-  if (has_model[1]) parseParams(params, s.iiwa14_params);
+  if (has_model[0]) parseParams(params, std::get<0>(s.model_params));
+  if (has_model[1]) parseParams(params, std::get<1>(s.model_params));
   for (std::size_t r = 0; r < robots.size(); ++r) {
     const std::string f = "robots[" + std::to_string(r) + "]";
     rejectUnknownKeys(robots[r], f, {"base", "ee_T_obj", "q", "model", "q_mpb"});

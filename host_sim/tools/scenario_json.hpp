@@ -5,6 +5,7 @@
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -23,8 +24,7 @@ class ScenarioError : public std::runtime_error {
 /// The "params" object holds for every robot; each model gets its own copy
 /// (Params is typed on the model: its q_mpb defaults to that arm's pose).
 struct Scenario {
-  Params<double, PandaModel> panda_params;
-  Params<double, Iiwa14Model> iiwa14_params;
+  std::tuple<Params<double, PandaModel>, Params<double, Iiwa14Model>> model_params;
   Transform<double> w_T_goal;
   ObstacleSet<double> obstacles;
   std::array<RobotSetup<double>, kMaxRobots> robots{};
@@ -37,22 +37,12 @@ struct Scenario {
 
   /// Robot r's parameters (its model's, with its own q_mpb if it has one).
   template <typename Model>
-  Params<double, Model> paramsOf(int r) const;
+  Params<double, Model> paramsOf(int r) const {
+    Params<double, Model> p = std::get<Params<double, Model>>(model_params);
+    if (has_q_mpb[static_cast<std::size_t>(r)]) p.q_mpb = q_mpb[static_cast<std::size_t>(r)];
+    return p;
+  }
 };
-
-template <>
-inline Params<double, PandaModel> Scenario::paramsOf<PandaModel>(int r) const {
-  Params<double, PandaModel> p = panda_params;
-  if (has_q_mpb[static_cast<std::size_t>(r)]) p.q_mpb = q_mpb[static_cast<std::size_t>(r)];
-  return p;
-}
-
-template <>
-inline Params<double, Iiwa14Model> Scenario::paramsOf<Iiwa14Model>(int r) const {
-  Params<double, Iiwa14Model> p = iiwa14_params;
-  if (has_q_mpb[static_cast<std::size_t>(r)]) p.q_mpb = q_mpb[static_cast<std::size_t>(r)];
-  return p;
-}
 
 /// Parses and validates a scenario document; throws ScenarioError.
 Scenario parseScenario(const nlohmann::json& doc);
