@@ -20,8 +20,6 @@ template <>
 struct ArmTraits<PandaModel> {
   static constexpr const std::array<LinkInertial, 7>& kLinks = kPandaLinks;
   static constexpr const LinkInertial& kHand = kPandaHand;  ///< in the flange frame
-  /// Franka's data sheet [Nm] (the firmware's kPandaTauMax).
-  static constexpr const std::array<double, 7>& kTauMax = kPandaTauMax;
   /// Franka's joint impedance example (the firmware's frankaExampleGains).
   static constexpr std::array<double, 7> kKp{600, 600, 600, 600, 250, 150, 50};
   static constexpr std::array<double, 7> kKd{50, 50, 50, 50, 30, 25, 15};
@@ -34,8 +32,6 @@ template <>
 struct ArmTraits<Iiwa14Model> {
   static constexpr const std::array<LinkInertial, 7>& kLinks = kIiwa14Links;
   static constexpr const LinkInertial& kHand = kIiwa14Gripper;
-  /// KUKA's data sheet, LBR iiwa 14 R820, maximum torques A1..A7 [Nm].
-  static constexpr std::array<double, 7> kTauMax{320, 320, 176, 176, 110, 40, 40};
   /// KUKA's joint impedance (stiffness, damping) is set by the user.
   /// Our choice: the Panda's example gains scaled by the ratio of the two
   /// arms' joint-space inertias at their q_mpb (the diagonal of MuJoCo's

@@ -176,7 +176,10 @@ class TeamRun {
   }
 
   void makeRobots() {
-    const auto configure = [](auto& params) { params.obstacle_law = ObstacleLaw::kSmooth; };
+    const auto configure = [this](auto& params) {
+      params.obstacle_law = ObstacleLaw::kSmooth;
+      params.reference_period = static_cast<decltype(params.reference_period)>(o_.period_s);
+    };
     for (int r = 0; r < robotCount(); ++r) {
       node::NodeConfig nc;
       nc.robot_id = static_cast<std::uint8_t>(r + 1);

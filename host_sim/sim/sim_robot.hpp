@@ -132,8 +132,8 @@ class SimRobot final : public SimArm<Scalar> {
     const Joints q_d = interp_.step();
     Joints tau = Joints::Zero();
     saturated = false;
-    if (armPdTorque(gains_, q_d, interp_.velocity(), Joints(q.cast<Scalar>()),
-                    Joints(qdot.cast<Scalar>()), tau, saturated) != Status::kOk)
+    if (jointPdTorque(gains_, q_d, interp_.velocity(), Joints(q.cast<Scalar>()),
+                      Joints(qdot.cast<Scalar>()), tau, saturated) != Status::kOk)
       tau.setZero();
     return tau.template cast<double>() + bias;
   }

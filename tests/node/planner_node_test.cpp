@@ -1,6 +1,7 @@
 // The node with the paper's planner (CoopPlanner) and a real HubCore, in
 // memory: the team moves the object toward the goal under one agreement per
-// cycle, the grasp stays consistent, and a cycle allocates nothing.
+// cycle, the grasp stays consistent, each reference keeps GroupOptim's object
+// pose while its self-motion is rate-limited, and a cycle allocates nothing.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -11,6 +12,7 @@
 #include "coop/node/planner_adapter.hpp"
 #include "coop/node/robot_node.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/self_motion.hpp"
 
 namespace coop::node {
 namespace {
@@ -105,6 +107,50 @@ TEST(PlannerNode, TeamCarriesTheObjectTowardTheGoalUnderOneAgreement) {
   EXPECT_LT((a.p - b.p).norm(), 2e-3);
   EXPECT_LT(logSO3<double>(a.R * b.R.transpose()).norm(), 2e-3);
   EXPECT_LT((a.p - team.goal_.p).norm(), 0.5 * start) << "the object did not approach the goal";
+}
+
+TEST(PlannerNode, EachReferenceKeepsTheObjectPoseAndSwingsNoFasterThanTheSelfMotionLimit) {
+  PaperTeam team(2);
+  // Each arm starts 0.4 rad along its self-motion from the ready pose (same
+  // object pose): GroupOptim's pull back toward q_mpb swings every cycle's
+  // optimum along the self-motion by more than the limit allows.
+  for (std::size_t i = 0; i < 2; ++i) {
+    const RobotSetup<double>& s = team.setups_[i];
+    JointVector<double> e = JointVector<double>::Zero();
+    e(2) = 1.0;
+    const JointVector<double> n = test::nullSpacePart<PandaModel>(s, team.q_[i], e);
+    const Transform<double> pose = test::baseObjectPose<PandaModel>(s, team.q_[i]);
+    team.q_[i] = test::projectedOnto<PandaModel>(
+        s, pose, JointVector<double>(team.q_[i] + 0.4 / n.cwiseAbs().maxCoeff() * n));
+  }
+  team.step(0);  // join
+  std::array<JointVector<double>, 2> previous{team.q_[0], team.q_[1]};
+  const Params<double> defaults;
+  int limited = 0;
+  for (int c = 1; c <= 20; ++c) {
+    const auto r = team.step(c * kMs);
+    for (std::size_t i = 0; i < 2; ++i) {
+      ASSERT_EQ(r[i].mode, CycleMode::kAgreed) << "cycle " << c;
+      ASSERT_EQ(r[i].group_status, Status::kOk);
+      const Planner& planner = *team.planners_[i];
+      // The reference's object pose is GroupOptim's, to rounding.
+      const Transform<double> at_ref = team.objectAt(i);
+      const Transform<double>& planned = planner.lastGroup().w_T_obj;
+      EXPECT_LT((at_ref.p - planned.p).norm(), 1e-12) << "cycle " << c << " robot " << i;
+      EXPECT_LT(logSO3<double>(at_ref.R * planned.R.transpose()).norm(), 1e-12);
+      // Along the self-motion no joint moved more than the limit per cycle.
+      const JointVector<double> n = test::nullSpacePart<PandaModel>(
+          team.setups_[i], previous[i], JointVector<double>(team.q_[i] - previous[i]));
+      for (int k = 0; k < 7; ++k)
+        EXPECT_LE(std::abs(n(k)), 1.05 * defaults.self_motion_rate *
+                                      PandaModel::kQdotMax[std::size_t(k)] *
+                                      defaults.reference_period)
+            << "cycle " << c << " robot " << i << " joint " << k;
+      limited += planner.lastSelfMotion().applied ? 1 : 0;
+      previous[i] = team.q_[i];
+    }
+  }
+  EXPECT_GE(limited, 20) << "the swing was never limited: the test does not test the limit";
 }
 
 TEST(PlannerNode, ACycleWithThePaperPlannerAllocatesNothing) {

@@ -4,6 +4,7 @@ coop_add_test(test_planner_inputs test_planner_inputs.cpp LIBS coop::planner)
 coop_add_test(test_reference_interpolator test_reference_interpolator.cpp LIBS coop::planner)
 coop_add_test(test_joint_pd test_joint_pd.cpp LIBS coop::planner)
 coop_add_test(test_planner_limits test_planner_limits.cpp LIBS coop::planner)
+coop_add_test(test_self_motion_limit test_self_motion_limit.cpp LIBS coop::planner)
 
 # No heap, with Eigen's runtime guard live (no NDEBUG) and NaN-initialised
 # matrices, one executable per scalar and model (the iiwa in float is what its

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "coop/kinematics/iiwa14_model.hpp"
 #include "coop/planner.hpp"
 
 namespace coop {
@@ -35,6 +36,25 @@ TEST(JointPd, TorqueIsSaturatedAtTheLimits) {
   ASSERT_EQ(jointPdTorque(gains, q_d, zero, zero, zero, tau, saturated), Status::kOk);
   EXPECT_EQ(tau(0), 87.0);
   EXPECT_EQ(tau(6), -12.0);
+  EXPECT_TRUE(saturated);
+}
+
+TEST(JointPd, EachModelIsSaturatedAtItsOwnTorqueLimits) {
+  // The iiwa's limits (320 ... 40 Nm), not the Panda's (87 ... 12 Nm).
+  JointPdGains<double, Iiwa14Model> gains;
+  gains.kp.setConstant(1000.0);
+  gains.kd.setZero();
+  const JointVector<double, Iiwa14Model> zero = JointVector<double, Iiwa14Model>::Zero();
+  JointVector<double, Iiwa14Model> q_d = zero;
+  q_d(0) = 1.0;   // 1000 Nm asked, 320 Nm allowed
+  q_d(4) = 0.1;   // 100 Nm asked: inside the iiwa's 110 Nm, beyond the Panda's 12
+  q_d(6) = -1.0;  // -1000 Nm asked, -40 Nm allowed
+  JointVector<double, Iiwa14Model> tau;
+  bool saturated = false;
+  ASSERT_EQ(jointPdTorque(gains, q_d, zero, zero, zero, tau, saturated), Status::kOk);
+  EXPECT_EQ(tau(0), 320.0);
+  EXPECT_DOUBLE_EQ(tau(4), 100.0);
+  EXPECT_EQ(tau(6), -40.0);
   EXPECT_TRUE(saturated);
 }
 

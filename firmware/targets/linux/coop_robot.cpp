@@ -338,9 +338,9 @@ int runModel(const Options& o, const coop::linux_target::SodiumAuthenticator& au
     g.ee_T_obj = team[static_cast<std::size_t>(o.team_index)].ee_T_obj;
   }
   w_T_goal.p += coop::Vec3<double>(o.goal_offset[0], o.goal_offset[1], o.goal_offset[2]);
-  return coop::linux_target::withPlanner<Model>(o.planner, g, o.horizon_s, [&](auto& planner) {
-    return runRobot(o, planner, auth, w_T_goal, q0);
-  });
+  return coop::linux_target::withPlanner<Model>(
+      o.planner, g, o.horizon_s, o.period_ms / 1000.0,
+      [&](auto& planner) { return runRobot(o, planner, auth, w_T_goal, q0); });
 }
 
 }  // namespace

@@ -88,9 +88,11 @@ inline bool readyTcpOf(const std::string& name, Transform<double>& b_T_ee) {
 }
 
 /// Calls f(planner) with the planner named `name` for Model (horizon_s > 0
-/// replaces the paper's planning horizon T_itr); 2 for an unknown name.
+/// replaces the paper's planning horizon T_itr; period_s is the cycle period,
+/// which bounds the reference's self-motion per cycle); 2 for an unknown name.
 template <typename Model, typename F>
-int withPlanner(const std::string& name, const RobotGeometry& g, double horizon_s, F&& f) {
+int withPlanner(const std::string& name, const RobotGeometry& g, double horizon_s, double period_s,
+                F&& f) {
   if (name == "hold") {
     HoldPlanner<Model> p{g};
     return f(p);
@@ -99,6 +101,7 @@ int withPlanner(const std::string& name, const RobotGeometry& g, double horizon_
     // Large (workspace and results): static storage, not the stack.
     Params<double, Model> params;  // the paper's defaults, q_mpb the model's
     if (horizon_s > 0) params.T_itr = horizon_s;
+    params.reference_period = period_s;
     static node::CoopPlanner<double, Model> p(RobotSetup<double>{g.w_T_b, g.ee_T_obj}, params);
     return f(p);
   }

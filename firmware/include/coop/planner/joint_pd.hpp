@@ -26,9 +26,6 @@ JointPdGains<Scalar, PandaModel> frankaExampleGains() {
   return g;
 }
 
-/// Panda torque limits [Nm].
-inline constexpr std::array<double, 7> kPandaTauMax{87, 87, 87, 87, 12, 12, 12};
-
 /// Computes tau; returns kNonFinite (tau untouched) for a non-finite input.
 /// `saturated` tells whether a torque limit clipped the result.
 template <typename Scalar, typename Model>
@@ -45,7 +42,7 @@ Status jointPdTorque(const JointPdGains<Scalar, Model>& gains,
       gains.kp.cwiseProduct(q_d - q) + gains.kd.cwiseProduct(qdot_d - qdot);
   saturated = false;
   for (int i = 0; i < Model::kDof; ++i) {
-    const Scalar limit = Scalar(kPandaTauMax[static_cast<std::size_t>(i)]);
+    const Scalar limit = Scalar(Model::kTauMax[static_cast<std::size_t>(i)]);
     tau(i) = std::min(std::max(raw(i), -limit), limit);
     saturated = saturated || tau(i) != raw(i);
   }

@@ -70,6 +70,14 @@ struct Params {
   /// Optional early exit (never the default): stop once |qdot| < this [rad/s]; 0 = off.
   Scalar early_exit_qdot = Scalar(0);
 
+  /// Self-motion rate limit between two coordinated references (beyond the
+  /// paper; self_motion_limit.hpp): along the null space of J_obj a joint
+  /// moves at most self_motion_rate * its speed limit per reference_period,
+  /// the object's motion is never slowed. 0 = off. Applied by the node's
+  /// planner (CoopPlanner::follow), not by groupOptim itself.
+  Scalar self_motion_rate = Scalar(0.5);
+  Scalar reference_period = Scalar(0.01);  ///< the node's cycle period [s]
+
   /// The fixed number of iterations round(T_itr / dt_itr).
   int steps() const { return static_cast<int>(T_itr / dt_itr + Scalar(0.5)); }
 

@@ -61,6 +61,8 @@ struct Iiwa14Model {
                                                      130 * kDeg, 135 * kDeg, 135 * kDeg};
   /// Acceleration limits [rad/s^2]: an estimate (see the file comment).
   static constexpr std::array<double, kDof> kQddotMax{5.0, 2.5, 3.5, 4.0, 5.0, 6.5, 6.5};
+  /// Maximum joint torques A1..A7 [Nm] (KUKA's data sheet, LBR iiwa 14 R820).
+  static constexpr std::array<double, kDof> kTauMax{320, 320, 176, 176, 110, 40, 40};
 
   /// q_mpb: the pose of largest manipulability sqrt(det(J J^T)) of the TCP
   /// Jacobian among the in-plane poses (A1 = A3 = A5 = A7 = 0) whose gripper

@@ -42,6 +42,9 @@ struct PandaModel {
   static constexpr std::array<double, kDof> kQdotMax{2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61};
   /// Acceleration limits [rad/s^2] (Franka's published figures).
   static constexpr std::array<double, kDof> kQddotMax{15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0};
+  /// Joint torque limits [Nm] (Franka's data sheet): what an outgoing torque
+  /// command is saturated to (jointPdTorque).
+  static constexpr std::array<double, kDof> kTauMax{87, 87, 87, 87, 12, 12, 12};
 
   /// The ready pose of Franka's examples; the paper's q_mpb.
   static constexpr std::array<double, kDof> kQReady{0.0, -kPi / 4.0, 0.0,      -3.0 * kPi / 4.0,
