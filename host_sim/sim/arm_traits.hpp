@@ -23,6 +23,9 @@ struct ArmTraits<PandaModel> {
   /// Franka's joint impedance example (the firmware's frankaExampleGains).
   static constexpr std::array<double, 7> kKp{600, 600, 600, 600, 250, 150, 50};
   static constexpr std::array<double, 7> kKd{50, 50, 50, 50, 30, 25, 15};
+  /// The share of the speed and acceleration limits the reference
+  /// interpolator may use (ReferenceInterpolator's default).
+  static constexpr double kInterpolatorLimitScale = 0.95;
   /// The capsules' radii relative to TeamLayout's (0.06 m upper arm, 0.85 of
   /// it from link 5 on).
   static constexpr double kLinkRadiusScale = 1.0;
@@ -44,6 +47,10 @@ struct ArmTraits<Iiwa14Model> {
   /// tests in tests/sim/test_sim_control.cpp).
   static constexpr std::array<double, 7> kKp{1500, 1100, 600, 600, 250, 150, 50};
   static constexpr std::array<double, 7> kKd{125, 90, 50, 50, 30, 25, 15};
+  /// With these gains the tracked A4 overshoots a fast reference by up to
+  /// 11 % of its speed limit where the other joints decelerate (the step test,
+  /// tests/sim/test_sim_control.cpp): its references keep that margin.
+  static constexpr double kInterpolatorLimitScale = 0.85;
   static constexpr double kLinkRadiusScale = 7.0 / 6.0;  ///< 0.07 m upper arm
 };
 

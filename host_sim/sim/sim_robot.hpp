@@ -91,7 +91,7 @@ class SimRobot final : public SimArm<Scalar> {
         planner_(RobotSetup<Scalar>{setup.w_T_b.cast<Scalar>(), setup.ee_T_obj.cast<Scalar>()},
                  params, coordinated),
         node_(config, auth, planner_),
-        interp_(Scalar(physics_dt)),
+        interp_(Scalar(physics_dt), Scalar(ArmTraits<Model>::kInterpolatorLimitScale)),
         gains_(armGains<Model, Scalar>()) {
     (void)interp_.reset(q_start.cast<Scalar>());
   }

@@ -13,9 +13,14 @@
 //
 // Limits: the same data sheet (position: A1, A3, A5 +-170 deg, A2, A4, A6
 // +-120 deg, A7 +-175 deg; speed: 85, 85, 100, 75, 130, 135, 135 deg/s).
-// KUKA publishes no acceleration limits: kQddotMax is our conservative
-// estimate (about a third of the Panda's), used only by the reference
-// interpolator.
+// KUKA publishes no acceleration limits: kQddotMax is our estimate, used
+// only by the reference interpolator: of the Panda's order (10, 7.5, 10,
+// 7.5, 15, 16, 16 rad/s^2) and far below what the torque limits allow
+// against the arm's own inertia (tau_max / M_jj at q_mpb is 105 rad/s^2 or
+// more on every joint, gravity included within the margin). A third of the
+// Panda's (the first estimate) made the iiwa late on the paper routine's
+// fastest turn, and a team whose arms reach a reference at different times
+// loads the object.
 //
 // Tool: a parallel gripper of the Robotiq 2F-85 class on the media flange,
 // TCP 0.15 m beyond the flange on its z axis, no yaw (our choice; a real
@@ -60,7 +65,7 @@ struct Iiwa14Model {
   static constexpr std::array<double, kDof> kQdotMax{85 * kDeg,  85 * kDeg,  100 * kDeg, 75 * kDeg,
                                                      130 * kDeg, 135 * kDeg, 135 * kDeg};
   /// Acceleration limits [rad/s^2]: an estimate (see the file comment).
-  static constexpr std::array<double, kDof> kQddotMax{5.0, 2.5, 3.5, 4.0, 5.0, 6.5, 6.5};
+  static constexpr std::array<double, kDof> kQddotMax{10.0, 7.5, 10.0, 7.5, 15.0, 16.0, 16.0};
   /// Maximum joint torques A1..A7 [Nm] (KUKA's data sheet, LBR iiwa 14 R820).
   static constexpr std::array<double, kDof> kTauMax{320, 320, 176, 176, 110, 40, 40};
 
