@@ -12,11 +12,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <random>
 #include <vector>
 
 #include "coop/cli/cli.hpp"
 #include "coop/planner.hpp"
+#include "random_team_scenarios.hpp"
 
 namespace {
 
@@ -24,12 +24,8 @@ using namespace coop;
 using Clock = std::chrono::steady_clock;
 bool verbose = false;
 
-struct Scenario {
+struct Scenario : tools::TeamScenario {
   const char* name = "";
-  std::array<RobotSetup<double>, kMaxRobots> robots{};
-  Transform<double> goal;
-  JointVector<double> q0[2];
-  Vec3<double> obstacle;
 };
 
 struct Pipeline {
@@ -73,13 +69,6 @@ double maxAbs(const JointVector<double>& a, const JointVector<double>& b) {
   return (a - b).cwiseAbs().maxCoeff();
 }
 
-Vec3<double> poiWorld(const Scenario& s, int r, Poi poi) {
-  KinematicsData<double> kin;
-  forwardKinematics(kin, s.q0[r]);
-  const RobotSetup<double>& robot = s.robots[std::size_t(r)];
-  return robot.w_T_b.act(poiPosition(kin, robot.ee_T_obj, poi));
-}
-
 std::vector<Scenario> paperScenarios() {
   std::vector<Scenario> out;
   const struct {
@@ -100,7 +89,7 @@ std::vector<Scenario> paperScenarios() {
     s.name = c.name;
     paperTeam<double>(2, s.robots, s.goal);
     s.q0[0] = s.q0[1] = Params<double>::readyPose();
-    s.obstacle = poiWorld(s, c.robot, c.poi) + c.offset;
+    s.obstacle = tools::startPoi(s, c.robot, c.poi) + c.offset;
     out.push_back(s);
   }
   return out;
@@ -108,24 +97,10 @@ std::vector<Scenario> paperScenarios() {
 
 std::vector<Scenario> randomScenarios(int count, unsigned seed) {
   std::vector<Scenario> out;
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  static const Poi pois[] = {Poi::kGripper, Poi::kWrist, Poi::kElbow};
-  for (int n = 0; n < count; ++n) {
+  for (const tools::TeamScenario& t : tools::randomTeamScenarios(count, seed)) {
     Scenario s;
+    static_cast<tools::TeamScenario&>(s) = t;
     s.name = "random";
-    paperTeam<double>(2, s.robots, s.goal);
-    s.goal.p += Vec3<double>(0.05 * u(rng), 0.05 * u(rng), 0.05 * u(rng));
-    s.goal.R = expSO3(Vec3<double>(0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng))) * s.goal.R;
-    for (int r = 0; r < 2; ++r) {
-      s.q0[r] = Params<double>::readyPose();
-      for (int i = 0; i < 7; ++i) s.q0[r](i) += 0.1 * u(rng);
-    }
-    const int robot = u(rng) > 0 ? 1 : 0;
-    const Poi poi = pois[std::size_t(std::min(2.0, 1.5 * (u(rng) + 1.0)))];
-    Vec3<double> dir(u(rng), u(rng), u(rng));
-    dir.normalize();
-    s.obstacle = poiWorld(s, robot, poi) + (0.12 + 0.15 * (u(rng) + 1.0) / 2.0) * dir;
     out.push_back(s);
   }
   return out;
@@ -279,9 +254,9 @@ void solverTable(const char* title, const std::vector<Scenario>& scenarios) {
 
 int main(int argc, char** argv) {
   coop::cli::App app("coop-convergence",
-                      "The planner's convergence tables (CONVERGENCE.md): the paper's law\n"
-                      "against the smooth law, the fast solver against the Euler loop, on the\n"
-                      "paper scenarios and random ones.");
+                     "The planner's convergence tables (CONVERGENCE.md): the paper's law\n"
+                     "against the smooth law, the fast solver against the Euler loop, on the\n"
+                     "paper scenarios and random ones.");
   int random_count = 40;
   long seed = 1;
   int verbose_level = 0;

@@ -40,8 +40,10 @@ coop_add_test(test_fast_solver test_fast_solver.cpp LIBS coop::planner)
 # armhf under qemu-user 5 of 200 borderline starts tip into other basins
 # (measured 2026-12-17; the last bits of the Newton steps differ there, and
 # the basin crossings are issue 18's open defect), and the run takes 88 s.
-if(NOT CMAKE_CROSSCOMPILING)
-  coop_add_test(test_newton_accuracy test_newton_accuracy.cpp LIBS coop::planner)
+# Its scenarios come from host_sim/tools (COOP_BUILD_HOST_TOOLS).
+if(NOT CMAKE_CROSSCOMPILING AND TARGET coop_team_scenarios)
+  coop_add_test(test_newton_accuracy test_newton_accuracy.cpp LIBS coop::planner
+                coop_team_scenarios)
 endif()
 
 # The fast solver's worst-case instruction count, printed by callgrind (Release only:

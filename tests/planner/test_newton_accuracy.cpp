@@ -9,50 +9,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <random>
 #include <vector>
 
 #include "coop/planner.hpp"
+#include "random_team_scenarios.hpp"
 
 namespace coop {
 namespace {
 
-struct Scenario {
-  std::array<RobotSetup<double>, kMaxRobots> robots{};
-  Transform<double> goal;
-  std::array<JointVector<double>, 2> q0;
-  ObstacleSet<double> obstacles;
-};
-
-std::vector<Scenario> randomScenarios(int count, unsigned seed) {
-  std::vector<Scenario> out;
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  static const Poi pois[] = {Poi::kGripper, Poi::kWrist, Poi::kElbow};
-  for (int n = 0; n < count; ++n) {
-    Scenario s;
-    paperTeam<double>(2, s.robots, s.goal);
-    s.goal.p += Vec3<double>(0.05 * u(rng), 0.05 * u(rng), 0.05 * u(rng));
-    s.goal.R = expSO3(Vec3<double>(0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng))) * s.goal.R;
-    for (int r = 0; r < 2; ++r) {
-      s.q0[std::size_t(r)] = Params<double>::readyPose();
-      for (int i = 0; i < 7; ++i) s.q0[std::size_t(r)](i) += 0.1 * u(rng);
-    }
-    const int robot = u(rng) > 0 ? 1 : 0;
-    const Poi poi = pois[std::size_t(std::min(2.0, 1.5 * (u(rng) + 1.0)))];
-    Vec3<double> dir(u(rng), u(rng), u(rng));
-    dir.normalize();
-    KinematicsData<double> kin;
-    forwardKinematics(kin, s.q0[std::size_t(robot)]);
-    const RobotSetup<double>& setup = s.robots[std::size_t(robot)];
-    const Vec3<double> at = setup.w_T_b.act(poiPosition(kin, setup.ee_T_obj, poi));
-    EXPECT_EQ(
-        s.obstacles.push(Obstacle<double>::point(at + (0.12 + 0.15 * (u(rng) + 1.0) / 2.0) * dir)),
-        Status::kOk);
-    out.push_back(s);
-  }
-  return out;
-}
+using tools::TeamScenario;
 
 Params<double> smooth(Solver solver) {
   Params<double> p;
@@ -80,7 +45,7 @@ void printCounts(const char* what, std::vector<int> counts) {
 }
 
 TEST(NewtonAccuracy, LocalAndGroupOptimLandWhereTheLongEulerRunSettles) {
-  const std::vector<Scenario> scenarios = randomScenarios(100, 1);
+  const std::vector<TeamScenario> scenarios = tools::randomTeamScenarios(100, 1);
   const Params<double> fast = smooth(Solver::kFast);
   const Params<double> euler = longEuler();
   PlannerWorkspace<double> ws;
@@ -92,16 +57,16 @@ TEST(NewtonAccuracy, LocalAndGroupOptimLandWhereTheLongEulerRunSettles) {
   std::vector<int> local_counts;
   std::vector<int> group_counts;
   int n = 0;
-  for (const Scenario& s : scenarios) {
+  for (const TeamScenario& s : scenarios) {
+    const ObstacleSet<double> obstacles = s.obstacleSet();
     PoseSet<double, kMaxRobots> proposals;
     std::array<LocalResult<double>, 2> e;
     for (int r = 0; r < 2; ++r) {
       const auto k = std::size_t(r);
       SCOPED_TRACE("scenario " + std::to_string(n) + " robot " + std::to_string(r + 1));
       LocalResult<double> f;
-      ASSERT_EQ(localOptim(s.robots[k], fast, ws, s.q0[k], s.goal, s.obstacles, f), Status::kOk);
-      ASSERT_EQ(localOptim(s.robots[k], euler, ws, s.q0[k], s.goal, s.obstacles, e[k]),
-                Status::kOk);
+      ASSERT_EQ(localOptim(s.robots[k], fast, ws, s.q0[r], s.goal, obstacles, f), Status::kOk);
+      ASSERT_EQ(localOptim(s.robots[k], euler, ws, s.q0[r], s.goal, obstacles, e[k]), Status::kOk);
       local_counts.push_back(f.convergence.steps);
       if (e[k].convergence.last_qdot < kConverged) {
         const double d = (f.q_d0 - e[k].q_d0).cwiseAbs().maxCoeff();
@@ -125,8 +90,8 @@ TEST(NewtonAccuracy, LocalAndGroupOptimLandWhereTheLongEulerRunSettles) {
       SCOPED_TRACE("scenario " + std::to_string(n) + " robot " + std::to_string(r + 1));
       GroupResult<double> f;
       GroupResult<double> g;
-      ASSERT_EQ(groupOptim(s.robots[k], fast, ws, s.q0[k], agreed, s.obstacles, f), Status::kOk);
-      ASSERT_EQ(groupOptim(s.robots[k], euler, ws, s.q0[k], agreed, s.obstacles, g), Status::kOk);
+      ASSERT_EQ(groupOptim(s.robots[k], fast, ws, s.q0[r], agreed, obstacles, f), Status::kOk);
+      ASSERT_EQ(groupOptim(s.robots[k], euler, ws, s.q0[r], agreed, obstacles, g), Status::kOk);
       group_counts.push_back(f.convergence.steps);
       if (g.convergence.last_qdot < kConverged) {
         const double d = (f.q_d - g.q_d).cwiseAbs().maxCoeff();

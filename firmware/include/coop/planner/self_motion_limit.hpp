@@ -20,6 +20,7 @@
 // fixed amount of work: 2 x kSelfMotionProjections projections.
 // If the projection does not land on q_ref's object pose within
 // selfMotionTolerance(), q_ref is kept as it is (the unlimited reference).
+// Every call with the limit on runs the same steps, limited or not.
 
 #include <cmath>
 #include <limits>
@@ -86,15 +87,16 @@ SelfMotionLimit<Scalar> limitSelfMotion(const RobotSetup<Scalar>& robot,
     const Scalar moved = std::abs(null(i));
     if (moved > allowed) out.scale = std::min(out.scale, allowed / moved);
   }
-  if (!(out.scale < Scalar(1))) return out;
-
+  // The same work whether or not the step is limited (a constant-time cycle);
+  // only the choice at the end depends on it.
   Joints q = q0 + out.scale * null;
   (void)detail::restoreConstraint(robot, ws, b_T_obj_ref, kSelfMotionProjections, q);
   detail::evaluateKinematics(robot, ws, q);
   const Scalar error = poseError(b_T_obj_ref, ws.b_T_obj).norm();
-  if (!q.allFinite() || !(error <= selfMotionTolerance<Scalar>())) return out;
-  q_ref = q;
-  out.applied = true;
+  if (out.scale < Scalar(1) && q.allFinite() && error <= selfMotionTolerance<Scalar>()) {
+    q_ref = q;
+    out.applied = true;
+  }
   return out;
 }
 
