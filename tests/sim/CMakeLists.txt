@@ -6,6 +6,13 @@ coop_add_test(test_sim_routine test_sim_routine.cpp LIBS coop_sim)
 coop_add_test(test_sim_experiment test_sim_experiment.cpp LIBS coop_sim)
 target_compile_definitions(test_sim_experiment PRIVATE
   COOP_SIM_TEST_ROUTINE="${PROJECT_SOURCE_DIR}/host_sim/sim/routines/short.json")
+# The mixed teams on the paper routine: Release builds (not under the
+# sanitizers, where the four runs take several minutes).
+if(NOT COOP_SANITIZE)
+  coop_add_test(test_sim_paper_routine test_sim_paper_routine.cpp LIBS coop_sim)
+  target_compile_definitions(test_sim_paper_routine PRIVATE
+    COOP_SIM_PAPER_ROUTINE="${PROJECT_SOURCE_DIR}/host_sim/sim/routines/paper.json")
+endif()
 
 add_test(NAME sim.command_line_rejects_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:coop-sim>
