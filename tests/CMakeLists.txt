@@ -36,12 +36,19 @@ endif()
 # (host-debug); the other presets replay the committed corpora only.
 set(COOP_TIMED_FUZZING ${COOP_SANITIZE})
 
-# coop_add_test(NAME SOURCES... [LIBS ...]): a GoogleTest executable registered with ctest.
+# coop_add_test(NAME SOURCES... [LIBS ...] [PROPERTIES ...]): a GoogleTest
+# executable registered with ctest; PROPERTIES are set on each of its tests
+# (COST: a long test starts first instead of lengthening the run's tail).
 function(coop_add_test name)
-  cmake_parse_arguments(arg "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(arg "" "" "LIBS;PROPERTIES" ${ARGN})
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${arg_LIBS} coop_test_support GTest::gtest_main coop::settings)
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+  if(arg_PROPERTIES)
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                         PROPERTIES ${arg_PROPERTIES})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 # Components that need the hub (libsodium) or the host tools (KDL, NLopt,

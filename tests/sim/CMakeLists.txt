@@ -9,7 +9,8 @@ target_compile_definitions(test_sim_experiment PRIVATE
 # The mixed teams on the paper routine: Release builds (not under the
 # sanitizers, where the four runs take several minutes).
 if(NOT COOP_SANITIZE)
-  coop_add_test(test_sim_paper_routine test_sim_paper_routine.cpp LIBS coop_sim)
+  coop_add_test(test_sim_paper_routine test_sim_paper_routine.cpp LIBS coop_sim
+                PROPERTIES COST 1000)
   target_compile_definitions(test_sim_paper_routine PRIVATE
     COOP_SIM_PAPER_ROUTINE="${PROJECT_SOURCE_DIR}/host_sim/sim/routines/paper.json")
 endif()
