@@ -121,6 +121,16 @@ Scalar fastDifferenceStep() {
   return std::sqrt(std::numeric_limits<Scalar>::epsilon());
 }
 
+/// chol := the Cholesky factor of J J^T + 16 eps tr(J J^T) I, J = J_obj (the
+/// shift keeps it positive definite where J is exactly singular).
+template <typename Scalar, int kDof>
+void factorObjectGram(const Eigen::Matrix<Scalar, 6, kDof>& J, FixedCholesky<Scalar, 6>& chol) {
+  Mat6<Scalar> G;  // only its lower triangle is written and read
+  setGramLower<Scalar, kDof, 6>(J.transpose(), G);
+  G.diagonal().array() += Scalar(16) * std::numeric_limits<Scalar>::epsilon() * G.trace();
+  chol.compute(G);
+}
+
 /// `iterations` Gauss-Newton steps q += J^T (J J^T)^-1 x~(T_obj_d, T_obj(q)),
 /// clamped to the position limits. Returns true when a clamp engaged.
 /// Overwrites ws.kin, ws.b_T_obj, ws.J_obj and ws.chol6.
@@ -128,15 +138,11 @@ template <typename Scalar, typename Model>
 bool restoreConstraint(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar, Model>& ws,
                        const Transform<Scalar>& b_T_obj_d, int iterations,
                        JointVector<Scalar, Model>& q) {
-  constexpr int kDof = Model::kDof;
   bool clamped = false;
   for (int i = 0; i < iterations; ++i) {
     evaluateKinematics(robot, ws, q);
     const Vec6<Scalar> x = poseError(b_T_obj_d, ws.b_T_obj);
-    Mat6<Scalar> G;  // only its lower triangle is written and read
-    setGramLower<Scalar, kDof, 6>(ws.J_obj.transpose(), G);
-    G.diagonal().array() += Scalar(16) * std::numeric_limits<Scalar>::epsilon() * G.trace();
-    ws.chol6.compute(G);
+    factorObjectGram(ws.J_obj, ws.chol6);
     const JointVector<Scalar, Model> free = q + ws.J_obj.transpose() * ws.chol6.solve(x);
     q = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
     clamped = clamped || (q - free).cwiseAbs().maxCoeff() > Scalar(0);
@@ -261,10 +267,7 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     const Vec6<Scalar> xdot = ws.xdot;
     // J J^T = L L^T, Y = L^-1 J: lambda = -(J J^T)^-1 J Theta, and the
     // projector onto the null space of J is I - Y^T Y.
-    Mat6<Scalar> G;  // only its lower triangle is written and read
-    setGramLower<Scalar, kDof, 6>(J.transpose(), G);
-    G.diagonal().array() += Scalar(16) * eps * G.trace();
-    ws.chol6.compute(G);
+    factorObjectGram(J, ws.chol6);
     Eigen::Matrix<Scalar, 6, kDof> Y = J;
     ws.chol6.forwardSubstitute(Y);
     // One refinement step against J J^T itself takes out the shift's bias.

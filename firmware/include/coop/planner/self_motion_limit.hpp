@@ -70,11 +70,7 @@ SelfMotionLimit<Scalar> limitSelfMotion(const RobotSetup<Scalar>& robot,
   // The rest of the step, q_ref - q0, is self-motion: its part in the null
   // space of J_obj(q0) (the chord's curvature left out).
   detail::evaluateKinematics(robot, ws, q0);
-  Mat6<Scalar> G;  // only its lower triangle is written and read
-  setGramLower<Scalar, kDof, 6>(ws.J_obj.transpose(), G);
-  G.diagonal().array() +=
-      Scalar(16) * std::numeric_limits<Scalar>::epsilon() * G.trace();  // J exactly singular
-  ws.chol6.compute(G);
+  detail::factorObjectGram(ws.J_obj, ws.chol6);
   Eigen::Matrix<Scalar, 6, kDof> Y = ws.J_obj;  // Y = L^-1 J, Y^T Y the row-space projector
   ws.chol6.forwardSubstitute(Y);
   const Joints chord = q_ref - q0;

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <type_traits>
 
 #include <Eigen/Cholesky>
@@ -94,10 +93,9 @@ Status validateParams(const Params<Scalar, Model>& p) {
       !(p.T_itr / p.dt_itr < Scalar(kMaxPlannerSteps)) || !(p.r_obs > Scalar(0)) ||
       !(p.obstacle_band > Scalar(0)) || !(p.limit_margin > Scalar(0)) || p.K_lim < Scalar(0) ||
       p.W_lim < Scalar(0) || !(p.damping_sigma > Scalar(0)) || p.q_tolerance < Scalar(0) ||
-      p.early_exit_qdot < Scalar(0) || !(p.self_motion_rate >= Scalar(0)) ||
-      !(p.self_motion_rate < std::numeric_limits<Scalar>::infinity()) ||
-      !(p.reference_period > Scalar(0)) ||
-      !(p.reference_period < std::numeric_limits<Scalar>::infinity())) {
+      p.early_exit_qdot < Scalar(0) || !std::isfinite(p.self_motion_rate) ||
+      p.self_motion_rate < Scalar(0) || !std::isfinite(p.reference_period) ||
+      !(p.reference_period > Scalar(0))) {
     return Status::kInvalidArgument;
   }
   if (p.obstacle_law != ObstacleLaw::kPaper && p.obstacle_law != ObstacleLaw::kSmooth) {
