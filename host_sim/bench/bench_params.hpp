@@ -21,4 +21,14 @@ inline Params<double> fastParams() {
   return p;
 }
 
+/// The fast solver stopping once its residual (|b|, or the KKT residual of
+/// GroupOptim's Newton phase) is below kFastEarlyExit: how a user who wants
+/// the peers' accuracy (1e-6 rad) and no more runs it.
+inline constexpr double kFastEarlyExit = 1e-7;
+inline Params<double> fastEarlyExitParams() {
+  Params<double> p = fastParams();
+  p.early_exit_qdot = kFastEarlyExit;
+  return p;
+}
+
 }  // namespace coop::bench

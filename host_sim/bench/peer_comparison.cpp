@@ -177,6 +177,9 @@ ScenarioComparison compare(const Scenario<double>& s, bool random) {
     c.rows.push_back(coopRow("coop fast solver (smooth law)",
                              local ? "coop_fast_local" : "coop_fast_group", kind, fastParams(), s,
                              ref));
+    c.rows.push_back(coopRow("coop fast solver, early exit (residual < 1e-7)",
+                             local ? "coop_fastexit_local" : "coop_fastexit_group", kind,
+                             fastEarlyExitParams(), s, ref));
     for (const PeerSpec& spec : kPeers) {
       if (spec.kind == kind && !(random && spec.named_only))
         c.rows.push_back(peerRow(spec, s, ref));

@@ -122,12 +122,13 @@ for s in [k for k, v in peers.items() if not v["random"]]:
              f"GroupOptim {p['group_reference']['horizon']:.0f} s, |qdot| {p['group_reference']['last_qdot']:.1e}"
              f"{' (damped)' if p['group_reference']['damped'] else ''}. "
              f"Constraint Jacobian vs central differences: {p['constraint_fd_error']:.1e} (relative).\n")
-    L.append("| solver | problem | median per call [us] | ratio to coop fast | ratio to coop default | evaluations to 1e-6 | distance at stop [rad] | own end [rad] | beyond limits [rad] |")
-    L.append("|---|---|---:|---:|---:|---:|---:|---:|---:|")
+    L.append("| solver | problem | median per call [us] | ratio to coop fast | ratio to coop early exit | ratio to coop default | evaluations to 1e-6 | distance at stop [rad] | own end [rad] | beyond limits [rad] |")
+    L.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for r in rows_of(s):
         t = us(f"peers/{r['key']}/{s}")
         ev = str(r["evaluations"]) if r["coop"] or r["reached"] else f"not reached (closest {r['closest']:.1e})"
         L.append(f"| {r['label']} | {problem(r['kind'])} | {fmt(t)} | {ratio(t, coop_time(s, r['kind'], 'fast'))} | "
+                 f"{ratio(t, coop_time(s, r['kind'], 'fastexit'))} | "
                  f"{ratio(t, coop_time(s, r['kind'], 'default'))} | {ev} | {e(r['at_stop'])} | "
                  f"{'' if r['coop'] else e(r['own_distance'])} | {'' if r['coop'] else e(r['limit_excess'])} |")
 rand = [k for k, v in peers.items() if v["random"]]
@@ -139,8 +140,8 @@ if rand:
              f"|qdot| >= 1e-9 after 480 s, or damped). Per solver over the usable ones: the median of the "
              f"per-scenario times, of the per-scenario ratios, of the evaluations (reached runs only) and of "
              f"the distances at stop; 'beyond limits' is the maximum.\n")
-    L.append("| solver | problem | median per call [us] | median ratio to coop fast | median ratio to coop default | median evaluations to 1e-6 | reached 1e-6 | median distance at stop [rad] | max beyond limits [rad] |")
-    L.append("|---|---|---:|---:|---:|---:|---:|---:|---:|")
+    L.append("| solver | problem | median per call [us] | median ratio to coop fast | median ratio to coop early exit | median ratio to coop default | median evaluations to 1e-6 | reached 1e-6 | median distance at stop [rad] | max beyond limits [rad] |")
+    L.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     order = []
     for s in rand:
         for r in rows_of(s):
@@ -150,13 +151,15 @@ if rand:
         rs = [(s, r) for s in rand for r in rows_of(s) if r["label"] == label and r["kind"] == kind]
         times = [us(f"peers/{r['key']}/{s}") for s, r in rs]
         rf = [t / coop_time(s, kind, "fast") for (s, r), t in zip(rs, times) if t and coop_time(s, kind, "fast")]
+        rx = [t / coop_time(s, kind, "fastexit") for (s, r), t in zip(rs, times) if t and coop_time(s, kind, "fastexit")]
         rd = [t / coop_time(s, kind, "default") for (s, r), t in zip(rs, times) if t and coop_time(s, kind, "default")]
         evs = [r["evaluations"] for s, r in rs if r["coop"] or r["reached"]]
         reached = sum(1 for s, r in rs if r["reached"])
         coop = rs[0][1]["coop"]
-        mr = median_of(rf); md = median_of(rd)
+        mr = median_of(rf); mx = median_of(rx); md = median_of(rd)
         L.append(f"| {label} | {problem(kind)} | {fmt(median_of([t for t in times if t]))} | "
-                 f"{'n/a' if mr is None else f'{mr:.1f}x'} | {'n/a' if md is None else f'{md:.1f}x'} | "
+                 f"{'n/a' if mr is None else f'{mr:.1f}x'} | {'n/a' if mx is None else f'{mx:.1f}x'} | "
+                 f"{'n/a' if md is None else f'{md:.1f}x'} | "
                  f"{'n/a' if not evs else f'{median_of(evs):.0f}'} | {reached} of {len(rs)} | "
                  f"{e(median_of([r['at_stop'] for s, r in rs]))} | {'' if coop else e(max(r['limit_excess'] for s, r in rs))} |")
 L.append("\n## Latency per call (steady_clock around each call)\n")
