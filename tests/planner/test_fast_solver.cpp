@@ -1,7 +1,8 @@
 // The fast solver (params.solver = kFast) reaches the stationary point of the
 // Euler loops: b = 0 of Eq. (10) for LocalOptim, the KKT conditions of Eq. (11)
 // at zero velocity for GroupOptim, within its iteration cap, on the paper's
-// set-up with one obstacle near a point of interest.
+// set-up with one obstacle near a point of interest; with early exit, to
+// within the peers' accuracy of that point.
 #include <gtest/gtest.h>
 
 #include "coop/planner.hpp"
@@ -234,6 +235,60 @@ TEST(FastSolver, GroupOptimReachesTheDampedFixedPointNearASingularity) {
     }
   }
   EXPECT_EQ(compared, 16);
+}
+
+/// Inside the Panda's position limits.
+bool insideLimits(const JointVector<double>& q) {
+  for (int i = 0; i < PandaModel::kDof; ++i) {
+    const std::size_t k = std::size_t(i);
+    if (!(q(i) >= PandaModel::kQMin[k] && q(i) <= PandaModel::kQMax[k])) return false;
+  }
+  return true;
+}
+
+/// early_exit_qdot = 1e-7, as the bench runs it against the peers: the result
+/// is within the peers' accuracy (1e-6 rad) of the full run's, after no more
+/// non-stationary iterations, and inside the limits; for LocalOptim and, under
+/// the agreement of the two fast proposals, GroupOptim. One GroupOptim start
+/// (elbow +(0.10, 0, 0.15), robot 1) lies exactly on a maximum of P along the
+/// constraint: a small residual alone must not stop the solver there.
+TEST(FastSolver, EarlyExitLandsWithinTheIssuesAccuracy) {
+  PaperScenario<> s;
+  const Params<double> full = smoothParams(Solver::kFast);
+  Params<double> early = full;
+  early.early_exit_qdot = 1e-7;
+  PlannerWorkspace<double> ws;
+  for (const Case& c : kCases) {
+    const ObstacleSet<double> obstacles = obstacleFor(s, c);
+    PoseSet<double, kMaxRobots> proposals;
+    for (int r = 0; r < 2; ++r) {
+      SCOPED_TRACE(std::string(c.name) + " robot " + std::to_string(r + 1) + " LocalOptim");
+      const RobotSetup<double>& robot = s.robots[std::size_t(r)];
+      LocalResult<double> f;
+      LocalResult<double> x;
+      ASSERT_EQ(localOptim(robot, full, ws, s.q_ready, s.w_T_obj, obstacles, f), Status::kOk);
+      ASSERT_EQ(localOptim(robot, early, ws, s.q_ready, s.w_T_obj, obstacles, x), Status::kOk);
+      EXPECT_LT((x.q_d0 - f.q_d0).cwiseAbs().maxCoeff(), 1e-6);
+      EXPECT_LE(x.convergence.steps, f.convergence.steps);
+      EXPECT_TRUE(insideLimits(x.q_d0));
+      ASSERT_EQ(proposals.push(f.w_T_obj_d0), Status::kOk);
+    }
+    Transform<double> agreed;
+    ASSERT_EQ(agreeOnObjectPose(proposals, agreed), Status::kOk);
+    for (int r = 0; r < 2; ++r) {
+      SCOPED_TRACE(std::string(c.name) + " robot " + std::to_string(r + 1) + " GroupOptim");
+      const RobotSetup<double>& robot = s.robots[std::size_t(r)];
+      GroupResult<double> f;
+      GroupResult<double> x;
+      ASSERT_EQ(groupOptim(robot, full, ws, s.q_ready, agreed, obstacles, f), Status::kOk);
+      ASSERT_EQ(groupOptim(robot, early, ws, s.q_ready, agreed, obstacles, x), Status::kOk);
+      EXPECT_LT((x.q_d - f.q_d).cwiseAbs().maxCoeff(), 1e-6);
+      EXPECT_LE(x.convergence.steps, f.convergence.steps);
+      EXPECT_EQ(x.damped, f.damped);
+      EXPECT_TRUE(insideLimits(x.q_d));
+      EXPECT_LT(groupResidual(robot, full, obstacles, agreed, x.q_d), 1e-6);
+    }
+  }
 }
 
 TEST(FastSolver, NeedsTheSmoothLawAndABoundedIterationCount) {

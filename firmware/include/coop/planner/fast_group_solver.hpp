@@ -279,7 +279,6 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     // Stationary to rounding: relative to the size of the forces.
     const Scalar tolerance = fastTolerance<Scalar>() * (Scalar(1) + theta.norm());
     result.convergence.steps += residual > tolerance ? 1 : 0;
-    if (params.early_exit_qdot > Scalar(0) && residual < params.early_exit_qdot) break;
 
     // The tangent: the projector's column with the largest diagonal entry.
     MatJ N = MatJ::Identity();
@@ -301,6 +300,14 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
                                  Vec3<Scalar>(lambda.template tail<3>()), C);
     W -= C;
     const Scalar curvature = z.dot(W * z);
+    // The early exit stops only at a minimum along the curve: at a maximum
+    // (curvature <= 0) the residual is as small, but the Euler flow leaves it
+    // (measured: the paper's set-up, elbow obstacle at +(0.10, 0, 0.15), robot
+    // 1 starts exactly on one, 0.66 rad from where the flow settles).
+    if (params.early_exit_qdot > Scalar(0) && residual < params.early_exit_qdot &&
+        curvature > Scalar(0)) {
+      break;
+    }
 
     const Scalar s_max = kFastGroupTrustRegion<Scalar> /
                          std::max(z.cwiseAbs().maxCoeff(), std::numeric_limits<Scalar>::min());

@@ -32,7 +32,9 @@
 // Cost (LocalOptim): every iteration evaluates the same terms (the system, its
 // Hessian, kFastTrials trial points), params.fast_iterations times,
 // so the instruction count does not depend on the input unless early_exit_qdot
-// > 0 stops it (then at the first iterate whose residual |b| or |F| is below it).
+// > 0 stops it (then at the first iterate whose residual |b| or |F| is below it
+// and where P curves upwards: H positive definite, or, along GroupOptim's
+// constraint, a positive curvature).
 // Results: convergence.steps = iterations whose starting residual was above
 // the solver's tolerance, last_qdot = |A^-1 b| (LocalOptim; the Euler step at the
 // result) or |qdot| of the coordinated step (GroupOptim). The integrated costs
@@ -179,7 +181,6 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     A_e.template triangularView<Eigen::StrictlyUpper>() = A_e.transpose();
     const Scalar residual = b0.norm();
     result.convergence.steps += residual > fastTolerance<Scalar>() ? 1 : 0;
-    if (params.early_exit_qdot > Scalar(0) && residual < params.early_exit_qdot) break;
 
     // -db/dq exactly (the Hessian of P, potential_hessian.hpp), and the
     // Newton step on it, modified where H is not positive definite
@@ -189,6 +190,11 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     localHessian(pe, ws, q, b_T_goal, H);
     bool modified = false;
     const Joints d_newton = modifiedNewtonSolve<Scalar, kDof>(H, b0, modified);
+    // The early exit stops only at a minimum of P: at a saddle or a maximum
+    // (H not positive definite) b is as small, but the Euler flow leaves it.
+    if (params.early_exit_qdot > Scalar(0) && residual < params.early_exit_qdot && !modified) {
+      break;
+    }
     ws.chol.compute(A_e);
     const Joints d_gauss = ws.chol.solve(b0);
 

@@ -67,7 +67,9 @@ struct Params {
   Scalar damping_sigma = Scalar(0.05);
   /// Measured q may lie this far outside the position limits [rad] (then clamped).
   Scalar q_tolerance = Scalar(0.01);
-  /// Optional early exit (never the default): stop once |qdot| < this [rad/s]; 0 = off.
+  /// Optional early exit (never the default); 0 = off. Euler loops: stop once
+  /// |qdot| < this [rad/s]. Fast solver: stop at the first iterate whose
+  /// residual is below this and that is a minimum (not a saddle or maximum).
   Scalar early_exit_qdot = Scalar(0);
 
   /// Self-motion rate limit between two coordinated references (beyond the
