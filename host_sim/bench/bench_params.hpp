@@ -8,13 +8,14 @@ namespace coop::bench {
 /// The smooth obstacle law (a potential exists: potential.hpp) with the Euler
 /// loop over `horizon` seconds.
 inline Params<double> smoothParams(double horizon) {
-  Params<double> p;
+  Params<double> p = paperParams<double>();
   p.obstacle_law = ObstacleLaw::kSmooth;
   p.T_itr = horizon;
   return p;
 }
 
-/// The smooth law with the fast solver (its default iteration cap).
+/// The default preset (the smooth law with the fast solver, its default
+/// iteration cap), spelt out: the bench's rows say what they run.
 inline Params<double> fastParams() {
   Params<double> p = smoothParams(5.0);
   p.solver = Solver::kFast;

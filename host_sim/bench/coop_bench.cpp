@@ -81,7 +81,7 @@ bool checkScenario(const Scenario<double>& s, Accuracy& acc) {
   acc.scenario = s.name;
   PlannerWorkspace<double> ws;
   Status st = Status::kOk;
-  const Params<double> params;
+  const Params<double> params = paperParams<double>();
   const JointVector<double> q_local = runLocal(s, params, ws, st);
   ok = ok && st == Status::kOk;
   const JointVector<double> q_group = runGroup(s, params, ws, st);
@@ -108,7 +108,7 @@ bool checkScenario(const Scenario<double>& s, Accuracy& acc) {
 
   const Scenario<float> sf = castScenario<float>(s);
   PlannerWorkspace<float> wsf;
-  const Params<float> pf;
+  const Params<float> pf = paperParams<float>();
   acc.float_local = maxAbs(runLocal(sf, pf, wsf, st).cast<double>(), q_local);
   acc.float_group = maxAbs(runGroup(sf, pf, wsf, st).cast<double>(), q_group);
 
@@ -185,18 +185,18 @@ void registerAll(const std::vector<Scenario<double>>& scenarios,
   for (std::size_t k = 0; k < scenarios.size(); ++k) {
     const Scenario<double>& s = scenarios[k];
     const std::string tail = "/" + s.name;
-    registerCoop<double, false>("coop_local/double" + tail, s, Params<double>());
-    registerCoop<float, false>("coop_local/float" + tail, s, Params<float>());
+    registerCoop<double, false>("coop_local/double" + tail, s, paperParams<double>());
+    registerCoop<float, false>("coop_local/float" + tail, s, paperParams<float>());
     registerCoop<double, false>("coop_local/coarse" + tail, s, coarseStepParams<double>());
-    registerCoop<double, true>("coop_group/double" + tail, s, Params<double>());
-    registerCoop<float, true>("coop_group/float" + tail, s, Params<float>());
+    registerCoop<double, true>("coop_group/double" + tail, s, paperParams<double>());
+    registerCoop<float, true>("coop_group/float" + tail, s, paperParams<float>());
     registerCoop<double, true>("coop_group/coarse" + tail, s, coarseStepParams<double>());
     registerCoop<double, false>("coop_local/smooth" + tail, s, smoothParams(5.0));
     registerCoop<double, true>("coop_group/smooth" + tail, s, smoothParams(5.0));
     registerCoop<double, false>("coop_local/fast" + tail, s, fastParams());
     registerCoop<double, true>("coop_group/fast" + tail, s, fastParams());
     for (const bool smooth : {false, true}) {
-      const Params<double> p = smooth ? smoothParams(5.0) : Params<double>();
+      const Params<double> p = smooth ? smoothParams(5.0) : paperParams<double>();
       const std::string law = smooth ? "/smooth" : "/double";
       benchmark::RegisterBenchmark(
           ("kdl_local" + law + tail).c_str(), [s, p](benchmark::State& st) {
@@ -254,7 +254,7 @@ std::vector<Latency> latencyRuns(const std::vector<Scenario<double>>& scenarios,
                                  std::size_t worst_calls) {
   std::vector<Latency> out;
   PlannerWorkspace<double> ws;
-  const Params<double> params;
+  const Params<double> params = paperParams<double>();
   Status st = Status::kOk;
   for (const Scenario<double>& s : scenarios) {
     out.push_back(measure("coop_local/double/" + s.name, calls, [&](std::size_t) {

@@ -1,7 +1,8 @@
 // coop-icount SCENARIO local|group [float|double] [fast]: one planner call in a
 // noinline wrapper, for `valgrind --tool=callgrind --toggle-collect=coopIcountCall`
-// (tests/bench/icount.cmake). Default parameters (the paper's law and Euler
-// loop); `fast`: the smooth law with the Newton solver. Prints the status.
+// (tests/bench/icount.cmake). Without `fast`: the paper preset (paperParams(),
+// the paper's law and Euler loop); `fast`: the default (the smooth law with the
+// Newton solver). Prints the status.
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -13,7 +14,7 @@ namespace {
 template <typename Scalar>
 struct Call {
   const coop::bench::Scenario<Scalar>* s;
-  coop::Params<Scalar> params;
+  coop::Params<Scalar> params = coop::paperParams<Scalar>();
   coop::PlannerWorkspace<Scalar> ws;
   coop::LocalResult<Scalar> local;
   coop::GroupResult<Scalar> group;

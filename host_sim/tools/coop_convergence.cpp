@@ -121,7 +121,7 @@ void lawTable(const char* title, const std::vector<Scenario>& scenarios) {
   std::printf("%-9s | %-26s | %-26s | %-22s | %-20s\n", "law", "last |qdot| local med/max",
               "last |qdot| group med/max", "5 s vs 50 s med/max", "1 mm move med/max");
   for (const ObstacleLaw law : {ObstacleLaw::kPaper, ObstacleLaw::kSmooth}) {
-    Params<double> p5;
+    Params<double> p5 = paperParams<double>();  // Euler; the law set below
     p5.obstacle_law = law;
     Params<double> p50 = p5;
     p50.T_itr = 50.0;
@@ -171,7 +171,7 @@ double microseconds(Fn&& fn, int repeats) {
 // "to reach the stationary point"; capped at 50 s of horizon.
 void solverTable(const char* title, const std::vector<Scenario>& scenarios) {
   std::printf("\n## (b) %s: fast solver vs Euler loop (smooth law)\n", title);
-  Params<double> euler;
+  Params<double> euler = paperParams<double>();  // Euler; the law set below
   euler.obstacle_law = ObstacleLaw::kSmooth;
   Params<double> euler50 = euler;
   euler50.T_itr = 50.0;

@@ -82,18 +82,32 @@ const json& required(const json& obj, const char* key, const std::string& field)
   return obj[key];
 }
 
+/// The preset named by `"preset"` (at the top level or in "params"):
+/// "default" (Params{}) or "paper" (paperParams(): the paper's switched law
+/// and its 500-step Euler loop, whatever the default becomes). The other
+/// params keys override the preset's values.
 template <typename Model>
-void parseParams(const json& p, Params<double, Model>& out) {
+Params<double, Model> presetParams(const json& preset, const std::string& field) {
+  if (preset == "default") return Params<double, Model>{};
+  if (preset == "paper") return paperParams<double, Model>();
+  fail(field, "expected \"default\" or \"paper\"");
+}
+
+template <typename Model>
+void parseParams(const json& p, const json* preset, const std::string& preset_field,
+                 Params<double, Model>& out) {
   constexpr int kDof = Model::kDof;
   if (!p.is_object()) fail("params", "expected an object");
   rejectUnknownKeys(p, "params",
-                    {"K_trp",           "W1",           "K_obs",         "W_obs",
-                     "K_mpb",           "W3",           "q_mpb",         "r_obs",
-                     "T_itr",           "dt_itr",       "obstacle_band", "limit_margin",
-                     "K_lim",           "W_lim",        "damping_sigma", "q_tolerance",
-                     "early_exit_qdot", "obstacle_law", "solver",        "fast_iterations"});
+                    {"preset",       "K_trp",           "W1",           "K_obs",
+                     "W_obs",        "K_mpb",           "W3",           "q_mpb",
+                     "r_obs",        "T_itr",           "dt_itr",       "obstacle_band",
+                     "limit_margin", "K_lim",           "W_lim",        "damping_sigma",
+                     "q_tolerance",  "early_exit_qdot", "obstacle_law", "solver",
+                     "fast_iterations"});
   const auto has = [&](const char* k) { return p.contains(k); };
   const auto at = [&](const char* k) { return "params." + std::string(k); };
+  if (preset != nullptr) out = presetParams<Model>(*preset, preset_field);
   if (has("K_trp")) out.K_trp = matrix<6>(p["K_trp"], at("K_trp"));
   if (has("W1")) out.W1 = matrix<6>(p["W1"], at("W1"));
   if (has("K_obs")) out.K_obs = matrix<3>(p["K_obs"], at("K_obs"));
@@ -148,7 +162,9 @@ void parseParams(const json& p, Params<double, Model>& out) {
   // The fast solver minimises the smooth law's potential (fastSolverApplies):
   // say which field is in the way rather than "rejected by the planner".
   if (out.solver == Solver::kFast && out.obstacle_law != ObstacleLaw::kSmooth) {
-    fail(at("solver"), "\"fast\" needs \"obstacle_law\": \"smooth\"");
+    fail(has("solver") ? at("solver") : at("obstacle_law"),
+         "the paper's law needs \"solver\": \"euler\" (the default solver, \"fast\", "
+         "needs \"obstacle_law\": \"smooth\"; \"preset\": \"paper\" sets both)");
   }
   if (out.solver == Solver::kFast && !fastSolverApplies(out)) {
     fail(at("solver"),
@@ -195,7 +211,7 @@ ArmModel robotModel(const json& robot, const std::string& f) {
 
 Scenario parseScenario(const json& doc) {
   if (!doc.is_object()) fail("scenario", "expected a JSON object");
-  rejectUnknownKeys(doc, "", {"params", "object_goal", "obstacles", "robots"});
+  rejectUnknownKeys(doc, "", {"preset", "params", "object_goal", "obstacles", "robots"});
   Scenario s;
   s.w_T_goal = pose(required(doc, "object_goal", ""), "object_goal");
   if (doc.contains("obstacles")) {
@@ -233,8 +249,21 @@ Scenario parseScenario(const json& doc) {
   }
   const json no_params = json::object();
   const json& params = doc.contains("params") ? doc["params"] : no_params;
-  if (has_model[0]) parseParams(params, std::get<0>(s.model_params));
-  if (has_model[1]) parseParams(params, std::get<1>(s.model_params));
+  const json* preset = nullptr;
+  std::string preset_field;
+  if (doc.contains("preset")) {
+    preset = &doc["preset"];
+    preset_field = "preset";
+  }
+  if (params.is_object() && params.contains("preset")) {
+    if (preset != nullptr && *preset != params["preset"]) {
+      fail("params.preset", "differs from the top-level \"preset\" (give it once)");
+    }
+    preset = &params["preset"];
+    preset_field = "params.preset";
+  }
+  if (has_model[0]) parseParams(params, preset, preset_field, std::get<0>(s.model_params));
+  if (has_model[1]) parseParams(params, preset, preset_field, std::get<1>(s.model_params));
   for (std::size_t r = 0; r < robots.size(); ++r) {
     const std::string f = "robots[" + std::to_string(r) + "]";
     rejectUnknownKeys(robots[r], f, {"base", "ee_T_obj", "q", "model", "q_mpb"});

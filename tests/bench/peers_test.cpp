@@ -15,7 +15,7 @@ namespace {
 TEST(BenchPeers, ConstraintJacobianMatchesCentralDifferences) {
   const Scenario<double> s = paperScenarios()[1];
   const PotentialProblem problem =
-      makeGroupProblem(s.robot, Params<double>(), s.w_T_goal, s.obstacles);
+      makeGroupProblem(s.robot, paperParams<double>(), s.w_T_goal, s.obstacles);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> jitter(-0.5, 0.5);
   for (int n = 0; n < 10; ++n) {

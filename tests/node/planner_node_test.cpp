@@ -30,7 +30,7 @@ class PaperTeam {
     cfg.key_file = "unused";
     for (int i = 0; i < n; ++i) cfg.robots.push_back(static_cast<std::uint8_t>(i + 1));
     hub_ = std::make_unique<hub::HubCore>(cfg, auth_, 99);
-    Params<double> params;
+    Params<double> params = paperParams<double>();
     params.T_itr = 0.5;  // 50 steps: enough to move, fast in sanitizer builds
     for (int i = 0; i < n; ++i) {
       planners_.push_back(std::make_unique<Planner>(setups[static_cast<std::size_t>(i)], params));

@@ -30,7 +30,7 @@ const Case kCases[] = {
 };
 
 Params<double> smoothParams(Solver solver, double horizon = 5.0) {
-  Params<double> p;
+  Params<double> p = paperParams<double>();
   p.obstacle_law = ObstacleLaw::kSmooth;
   p.solver = solver;
   p.T_itr = horizon;

@@ -46,7 +46,7 @@ double rotationDistance(const Transform<double>& a, const Transform<double>& b) 
 
 TEST(GroupOptim, AtTheReadyPoseUnderItsOwnObjectPoseStaysAtQmpb) {
   PaperScenario<> s;
-  Params<double> params;
+  Params<double> params = paperParams<double>();
   PlannerWorkspace<double> ws;
   ObstacleSet<double> none;
   GroupResult<double> out;
@@ -57,7 +57,7 @@ TEST(GroupOptim, AtTheReadyPoseUnderItsOwnObjectPoseStaysAtQmpb) {
 
 TEST(GroupOptim, AfterAgreementEveryRobotHoldsTheAgreedObjectPose) {
   PaperScenario<> s;
-  Params<double> params;
+  Params<double> params = paperParams<double>();
   ObstacleSet<double> obstacles;
   const Vec3<double> elbow = s.poiWorld(0, s.q_ready, Poi::kElbow);
   ASSERT_EQ(obstacles.push(Obstacle<double>::point(elbow + Vec3<double>(0.1, 0.0, 0.15))),
@@ -76,7 +76,7 @@ TEST(GroupOptim, AfterAgreementEveryRobotHoldsTheAgreedObjectPose) {
 
 TEST(GroupOptim, ThreeRobotsAroundOneObjectAgreeToo) {
   PaperScenario<> s(3);
-  Params<double> params;
+  Params<double> params = paperParams<double>();
   ObstacleSet<double> obstacles;
   const Vec3<double> wrist = s.poiWorld(2, s.q_ready, Poi::kWrist);
   ASSERT_EQ(obstacles.push(Obstacle<double>::line(wrist + Vec3<double>(0.0, 0.12, 0.0),
@@ -101,7 +101,7 @@ TEST(GroupOptim, ThreeRobotsAroundOneObjectAgreeToo) {
 // against an independent evaluation.
 TEST(GroupOptim, TheVelocityStepSatisfiesTheConstraintAndKkt) {
   PaperScenario<> s;
-  Params<double> params;
+  Params<double> params = paperParams<double>();
   params.T_itr = params.dt_itr;  // one step
   params.limit_margin = 1e-9;
   PlannerWorkspace<double> ws;
@@ -153,7 +153,7 @@ TEST(GroupOptim, TheVelocityStepSatisfiesTheConstraintAndKkt) {
 
 TEST(GroupOptim, NearASingularityTheStepIsDampedAndFinite) {
   PaperScenario<> s;
-  Params<double> params;
+  Params<double> params = paperParams<double>();
   PlannerWorkspace<double> ws;
   ObstacleSet<double> none;
   // Arm almost stretched (joint 4 at its upper limit): J_obj loses rank.
@@ -201,8 +201,8 @@ TEST(GroupOptim, SigmaMinEstimateMatchesTheSvd) {
 TEST(GroupOptim, FloatAgreesWithDouble) {
   PaperScenario<double> sd;
   PaperScenario<float> sf;
-  Params<double> pd;
-  Params<float> pf;
+  Params<double> pd = paperParams<double>();
+  Params<float> pf = paperParams<float>();
   PlannerWorkspace<double> wd;
   PlannerWorkspace<float> wf;
   ObstacleSet<double> od;

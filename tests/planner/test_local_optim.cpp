@@ -13,7 +13,7 @@ using test::PaperScenario;
 
 TEST(LocalOptim, AtTheReadyPoseWithTheGoalReachedAndNoObstacleStaysAtQmpb) {
   PaperScenario<> s;
-  Params<double> params;
+  Params<double> params = paperParams<double>();
   PlannerWorkspace<double> ws;
   ObstacleSet<double> none;
   for (int r = 0; r < 2; ++r) {
@@ -83,14 +83,14 @@ void expectTheVelocityStepZeroesTheGradientOfG0(Params<double> params) {
 }
 
 TEST(LocalOptim, TheVelocityStepZeroesTheGradientOfG0) {
-  expectTheVelocityStepZeroesTheGradientOfG0(Params<double>{});
+  expectTheVelocityStepZeroesTheGradientOfG0(paperParams<double>());
 }
 
 // Full (non-diagonal) weights and gains take the planner's general paths
 // (triangular whitening, the second obstacle moment, dense joint-space terms)
 // instead of the diagonal shortcuts the paper's scalars allow.
 TEST(LocalOptim, TheVelocityStepZeroesTheGradientOfG0WithFullMatrices) {
-  Params<double> params;
+  Params<double> params = paperParams<double>();
   Eigen::Matrix<double, 6, 6> B6 = Eigen::Matrix<double, 6, 6>::Identity();
   B6(1, 0) = 0.3;
   B6(4, 2) = -0.2;
@@ -113,7 +113,7 @@ TEST(LocalOptim, TheVelocityStepZeroesTheGradientOfG0WithFullMatrices) {
 
 TEST(LocalOptim, ReachesAMovedGoalAndItsCostsAreNonNegative) {
   PaperScenario<> s;
-  Params<double> params;
+  Params<double> params = paperParams<double>();
   PlannerWorkspace<double> ws;
   ObstacleSet<double> none;
   Transform<double> goal = s.w_T_obj;
@@ -134,7 +134,7 @@ TEST(LocalOptim, ReachesAMovedGoalAndItsCostsAreNonNegative) {
 
 TEST(LocalOptim, AnObstacleNearOneRobotPushesItsProposalAway) {
   PaperScenario<> s;
-  Params<double> params;
+  Params<double> params = paperParams<double>();
   PlannerWorkspace<double> ws;
   ObstacleSet<double> obstacles;
   const Vec3<double> elbow = s.poiWorld(0, s.q_ready, Poi::kElbow);
@@ -154,8 +154,8 @@ TEST(LocalOptim, AnObstacleNearOneRobotPushesItsProposalAway) {
 TEST(LocalOptim, FloatAgreesWithDouble) {
   PaperScenario<double> sd;
   PaperScenario<float> sf;
-  Params<double> pd;
-  Params<float> pf;
+  Params<double> pd = paperParams<double>();
+  Params<float> pf = paperParams<float>();
   pd.obstacle_law = ObstacleLaw::kSmooth;  // no weight switch that rounding could flip
   pf.obstacle_law = ObstacleLaw::kSmooth;
   PlannerWorkspace<double> wd;
@@ -178,7 +178,7 @@ TEST(LocalOptim, FloatAgreesWithDouble) {
 
 TEST(LocalOptim, CoarsePresetLandsNearTheDefault) {
   PaperScenario<> s;
-  const Params<double> fine;
+  const Params<double> fine = paperParams<double>();
   const Params<double> coarse = coarseStepParams<double>();
   PlannerWorkspace<double> ws;
   ObstacleSet<double> none;
@@ -197,7 +197,7 @@ TEST(LocalOptim, CoarsePresetLandsNearTheDefault) {
 
 TEST(LocalOptim, RandomStartsNearTheLimitsGiveReferencesInsideThem) {
   PaperScenario<> s;
-  Params<double> params;
+  Params<double> params = paperParams<double>();
   PlannerWorkspace<double> ws;
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> u(0.0, 1.0);

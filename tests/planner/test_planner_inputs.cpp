@@ -16,7 +16,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Inputs {
   PaperScenario<> s;
-  Params<double> params;
+  Params<double> params = paperParams<double>();
   JointVector<double> q = s.q_ready;
   Transform<double> pose = s.w_T_obj;
   ObstacleSet<double> obstacles;

@@ -72,7 +72,7 @@ void expectInsideLimits(const JointVector<double, Model>& q, const char* what, i
 template <typename Model>
 void expectOutputsInsideLimits(Solver solver, unsigned seed) {
   const test::PaperScenario<double, Model> s;
-  Params<double, Model> params;
+  Params<double, Model> params = paperParams<double, Model>();
   params.solver = solver;
   if (solver == Solver::kFast) params.obstacle_law = ObstacleLaw::kSmooth;  // what kFast needs
   PlannerWorkspace<double, Model> ws;

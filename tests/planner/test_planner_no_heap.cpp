@@ -25,7 +25,7 @@ using TestModel = COOP_NO_HEAP_MODEL;
 template <typename Scalar, typename Model>
 void expectNoAllocations(Solver solver) {
   test::PaperScenario<Scalar, Model> s;
-  Params<Scalar, Model> params;
+  Params<Scalar, Model> params = paperParams<Scalar, Model>();
   params.T_itr = Scalar(0.5);  // shorter horizon: same code path, quicker in the debug build
   params.solver = solver;
   if (solver == Solver::kFast) params.obstacle_law = ObstacleLaw::kSmooth;  // what kFast needs

@@ -48,7 +48,7 @@ class SelfMotionLimitTest : public ::testing::Test {
   }
 
   RobotSetup<double> robot_;
-  Params<double, Model> params_;
+  Params<double, Model> params_ = paperParams<double, Model>();
   PlannerWorkspace<double, Model> ws_;
 };
 
@@ -174,16 +174,16 @@ TYPED_TEST(SelfMotionLimitTest, NearThePositionLimitsTheResultStaysInside) {
 
 TEST(SelfMotionLimitParams, BadRatesAndPeriodsAreRejected) {
   for (const double rate : {-0.1, std::nan(""), HUGE_VAL}) {
-    Params<double> p;
+    Params<double> p = paperParams<double>();
     p.self_motion_rate = rate;
     EXPECT_EQ(validateParams(p), Status::kInvalidArgument) << rate;
   }
   for (const double period : {0.0, -0.01, std::nan(""), HUGE_VAL}) {
-    Params<double> p;
+    Params<double> p = paperParams<double>();
     p.reference_period = period;
     EXPECT_EQ(validateParams(p), Status::kInvalidArgument) << period;
   }
-  Params<double> off;
+  Params<double> off = paperParams<double>();
   off.self_motion_rate = 0.0;
   EXPECT_EQ(validateParams(off), Status::kOk);
 }

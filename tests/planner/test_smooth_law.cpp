@@ -50,8 +50,8 @@ TEST(SmoothLaw, OneMillimetreOfObstacleMotionMovesTheReferenceLittle) {
   PaperScenario<> s;
   const Vec3<double> obstacle =
       s.poiWorld(0, s.q_ready, Poi::kWrist) + Vec3<double>(0.05, 0.0, 0.10);
-  Params<double> paper;
-  Params<double> smooth;
+  Params<double> paper = paperParams<double>();
+  Params<double> smooth = paperParams<double>();
   smooth.obstacle_law = ObstacleLaw::kSmooth;
   const double paper_move = referenceMove(s, paper, obstacle);
   const double smooth_move = referenceMove(s, smooth, obstacle);
@@ -68,7 +68,7 @@ TEST(SmoothLaw, OneMillimetreOfObstacleMotionMovesTheReferenceLittle) {
 // smooth law's reference never jumps; the step-to-step change stays bounded.
 TEST(SmoothLaw, TheReferenceChangesContinuouslyAcrossTheReactionSphere) {
   PaperScenario<> s;
-  Params<double> smooth;
+  Params<double> smooth = paperParams<double>();
   smooth.obstacle_law = ObstacleLaw::kSmooth;
   smooth.T_itr = 20.0;  // long enough for the smooth law to settle here
   const Vec3<double> wrist = s.poiWorld(0, s.q_ready, Poi::kWrist);

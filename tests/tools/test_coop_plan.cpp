@@ -286,8 +286,60 @@ std::string withParams(const json& extra) {
 TEST(CoopPlan, TheEulerSolverIsTheDefault) {
   const ProcessResult a = runProcess(COOP_PLAN_BIN, paperScenario());
   const ProcessResult b = runProcess(COOP_PLAN_BIN, withParams({{"solver", "euler"}}));
+  const ProcessResult c = runProcess(COOP_PLAN_BIN, withParams({{"preset", "default"}}));
   ASSERT_EQ(b.code, 0) << b.err;
+  ASSERT_EQ(c.code, 0) << c.err;
   EXPECT_EQ(a.out, b.out);
+  EXPECT_EQ(a.out, c.out);
+}
+
+TEST(CoopPlan, ThePaperPresetIsThePapersLawWithItsEulerLoop) {
+  // The smooth law in the params and the paper preset at the top level: the
+  // preset sets the law and the solver, the params keys given override it.
+  json smooth = json::parse(withParams({{"obstacle_law", "smooth"}}));
+  smooth["preset"] = "paper";
+  const ProcessResult overridden = runProcess(COOP_PLAN_BIN, smooth.dump());
+  const ProcessResult spelt =
+      runProcess(COOP_PLAN_BIN, withParams({{"obstacle_law", "smooth"}, {"solver", "euler"}}));
+  ASSERT_EQ(overridden.code, 0) << overridden.err;
+  EXPECT_EQ(overridden.out, spelt.out);
+  const ProcessResult paper = runProcess(COOP_PLAN_BIN, withParams({{"preset", "paper"}}));
+  const ProcessResult paper_spelt =
+      runProcess(COOP_PLAN_BIN, withParams({{"obstacle_law", "paper"}, {"solver", "euler"}}));
+  ASSERT_EQ(paper.code, 0) << paper.err;
+  EXPECT_EQ(paper.out, paper_spelt.out);
+  EXPECT_NE(paper.out, spelt.out);  // the two laws differ here (the stick is within r_obs)
+  // A fast solver on the smooth law under the paper preset: both keys win.
+  const ProcessResult fast = runProcess(
+      COOP_PLAN_BIN,
+      withParams({{"preset", "paper"}, {"obstacle_law", "smooth"}, {"solver", "fast"}}));
+  const ProcessResult fast_spelt =
+      runProcess(COOP_PLAN_BIN, withParams({{"obstacle_law", "smooth"}, {"solver", "fast"}}));
+  ASSERT_EQ(fast.code, 0) << fast.err;
+  EXPECT_EQ(fast.out, fast_spelt.out);
+}
+
+TEST(CoopPlan, BadPresetsAreOneLineErrors) {
+  const struct {
+    json doc;
+    const char* field;
+  } cases[] = {
+      {json::parse(withParams({{"preset", "fast"}})), "params.preset: expected"},
+      {json::parse(withParams({{"preset", 1}})), "params.preset: expected"},
+      {json::parse(withParams({{"obstacle_law", "paper"}, {"solver", "fast"}})),
+       "params.solver"},
+  };
+  for (const auto& c : cases) {
+    const ProcessResult r = runProcess(COOP_PLAN_BIN, c.doc.dump());
+    EXPECT_EQ(r.code, 2) << c.doc.dump();
+    EXPECT_NE(r.err.find(c.field), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  json both = json::parse(withParams({{"preset", "paper"}}));
+  both["preset"] = "default";
+  const ProcessResult r = runProcess(COOP_PLAN_BIN, both.dump());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("params.preset: differs"), std::string::npos) << r.err;
 }
 
 TEST(CoopPlan, TheFastSolverReachesTheStationaryPointOfTheLongEulerRun) {

@@ -44,6 +44,7 @@ struct Options {
   double status_ms = 100.0;
   std::string planner = coop::linux_target::kDefaultPlanner;
   std::string model = coop::linux_target::kDefaultModel;
+  std::string preset = coop::linux_target::kDefaultPreset;  // --preset: default | paper
   double horizon_s = 0.0;                // --horizon-s: planning horizon T_itr (0: the paper's 5 s)
   int team_count = 0;                    // --team: the paper's set-up for this many robots
   int team_index = 0;                    //   and this robot's place in it
@@ -99,6 +100,10 @@ std::optional<int> parseArgs(int argc, char** argv, Options& o) {
   app.option("--model", o.model, COOP_ROBOT_MODEL_HELP)
       .choices({coop::PandaModel::kName, coop::Iiwa14Model::kName});
   app.option("--planner", o.planner, COOP_ROBOT_PLANNER_HELP).choices({"coop", "hold"});
+  app.option("--preset", o.preset,
+             "the coop planner's preset: 'paper' (the paper's switched law and 500-step\n"
+             "Euler loop) or 'default' (the planner's defaults: today the same)")
+      .choices({"default", "paper"});
   app.option("--horizon-s", o.horizon_s, "planning horizon T_itr [s] (default: the paper's 5)")
       .range(1e-3, 1000);
   app.option("--log", o.log_file, "one CSV line per cycle (see coop_robot.cpp)").file();
@@ -228,9 +233,10 @@ int runRobot(const Options& o, Planner& planner,
         "px,py,pz,qw,qx,qy,qz(applied),ppx,ppy,ppz,pqw,pqx,pqy,pqz(proposed),q_ref_finite\n",
         o.id, nc.robot_session);
   }
-  std::fprintf(stderr, "coop-robot %d: session=%u hub=%s:%u local port %u model=%s planner=%s\n",
+  std::fprintf(stderr,
+               "coop-robot %d: session=%u hub=%s:%u local port %u model=%s planner=%s preset=%s\n",
                o.id, nc.robot_session, o.hub_host.c_str(), o.hub_port, transport.localPort(),
-               o.model.c_str(), o.planner.c_str());
+               o.model.c_str(), o.planner.c_str(), o.preset.c_str());
 
   Joints q = q_start;
   const auto period = static_cast<std::int64_t>(o.period_ms * 1e6);
@@ -339,7 +345,7 @@ int runModel(const Options& o, const coop::linux_target::SodiumAuthenticator& au
   }
   w_T_goal.p += coop::Vec3<double>(o.goal_offset[0], o.goal_offset[1], o.goal_offset[2]);
   return coop::linux_target::withPlanner<Model>(
-      o.planner, g, o.horizon_s, o.period_ms / 1000.0,
+      o.planner, o.preset, g, o.horizon_s, o.period_ms / 1000.0,
       [&](auto& planner) { return runRobot(o, planner, auth, w_T_goal, q0); });
 }
 

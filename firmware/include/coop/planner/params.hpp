@@ -1,8 +1,12 @@
 #pragma once
-// Planner parameters (constant per deployment). Defaults are the paper's
-// (Section 5.1): K_trp = 3, W1 = 1, K_obs = 2, W_obs = 30, r_obs = 0.3 m,
+// Planner parameters (constant per deployment). The gains and weights are the
+// paper's (Section 5.1): K_trp = 3, W1 = 1, K_obs = 2, W_obs = 30, r_obs = 0.3 m,
 // K_mpb = 1, W3 = 0.2, T_itr = 5 s, dt_itr = 0.01 s, q_mpb = the ready pose.
 // A gain or weight is a full matrix; a scalar means scalar * identity.
+// paperParams() is the `paper` preset (DESIGN.md): the paper's switched law and
+// its 500-step Euler loop. `Params{}` is the same today: the smooth law with
+// the Newton solver (Solver::kFast) becomes the default once its cycle runs in
+// constant work on every path (CONVERGENCE.md, "The default").
 
 #include <cstdint>
 
@@ -90,12 +94,23 @@ struct Params {
   }
 };
 
-/// The faster, non-default preset: the same horizon in fewer, longer steps
-/// (dt_itr = 0.05 s: 100 instead of 500 steps). Its result is compared with the
-/// default's in the tests and the README.
+/// The `paper` preset: the paper's switched law (Eq. 5-6) and its fixed-horizon
+/// Euler loop (T_itr / dt_itr = 500 steps), checked number by number against
+/// the paper's definitions. It is there to reproduce the paper.
+template <typename Scalar, typename Model = PandaModel>
+Params<Scalar, Model> paperParams() {
+  Params<Scalar, Model> p;
+  p.obstacle_law = ObstacleLaw::kPaper;
+  p.solver = Solver::kEuler;
+  return p;
+}
+
+/// The paper preset in fewer, longer steps (dt_itr = 0.05 s: 100 instead of
+/// 500 steps, the same horizon). Its result is compared with the paper
+/// preset's in the tests and the README.
 template <typename Scalar, typename Model = PandaModel>
 Params<Scalar, Model> coarseStepParams() {
-  Params<Scalar, Model> p;
+  Params<Scalar, Model> p = paperParams<Scalar, Model>();
   p.dt_itr = Scalar(0.05);
   return p;
 }
