@@ -3,8 +3,7 @@
 // team, starts within +-0.1 rad of the ready pose, the goal moved by up to
 // 5 cm and 0.1 rad, one point obstacle 0.12-0.27 m from a random POI), wherever
 // a long Euler run (up to 200 s, early exit at |qdot| < 1e-10) has converged
-// (|qdot| < 1e-9), LocalOptim and GroupOptim agree with it to 1e-8 rad (all
-// but one LocalOptim robot, see the end of the test). Prints
+// (|qdot| < 1e-9), LocalOptim and GroupOptim agree with it to 1e-8 rad. Prints
 // the iteration counts the caps are chosen from (CONVERGENCE.md).
 #include <gtest/gtest.h>
 
@@ -20,7 +19,7 @@ namespace {
 using tools::TeamScenario;
 
 Params<double> smooth(Solver solver) {
-  Params<double> p;
+  Params<double> p = paperParams<double>();
   p.obstacle_law = ObstacleLaw::kSmooth;
   p.solver = solver;
   return p;
@@ -110,11 +109,10 @@ TEST(NewtonAccuracy, LocalAndGroupOptimLandWhereTheLongEulerRunSettles) {
   printCounts("LocalOptim", local_counts);
   printCounts("GroupOptim", group_counts);
   EXPECT_GE(local_compared, 150);
-  // Measured: one robot of the 200 (scenario 18, robot 1) reaches a
-  // neighbouring stationary point 0.50 rad away (|qdot| 1e-15 after 10
-  // iterations): a basin the trust region and the monotone line search do not
-  // keep it out of. Not excluded: counted, and no second one is tolerated.
-  EXPECT_LE(local_off, 1);
+  // Every one (measured: 200 of 200 within 3.6e-10 rad). Until the fast
+  // solver took the Gauss-Newton step where H is not positive definite,
+  // scenario 18 robot 1 reached a neighbouring stationary point 0.50 rad away.
+  EXPECT_EQ(local_off, 0);
   EXPECT_GE(group_compared, 150);
 }
 

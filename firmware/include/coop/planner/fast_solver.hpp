@@ -11,10 +11,16 @@
 // so the stable stationary points are P's local minima. Each iteration:
 //  - the exact Hessian H = -db/dq (potential_hessian.hpp) and the Newton step
 //    H^-1 b, where H is not positive definite with H's pivots made positive
-//    (modified_newton.hpp: a descent step that turns away from saddles); in
-//    the iteration after one that took no trial, the Gauss-Newton step A_e^-1 b
-//    instead (A_e = A with every weight times its gain, the Gauss-Newton
-//    matrix of P: always SPD);
+//    (modified_newton.hpp: a descent step that turns away from saddles); but
+//    in the first kFastFlowIterations iterations, where H is not positive
+//    definite, and in the iteration after one that took no trial, the
+//    Gauss-Newton step A_e^-1 b instead (A_e = A with every weight times its
+//    gain, the Gauss-Newton matrix of P: always SPD), which heads where the
+//    Euler flow A^-1 b heads. Far from the minimum the modified step descends
+//    in a direction of its own: measured, it crossed into a neighbouring
+//    basin in 1 of 200 random robots and in the 8-obstacle cycle scenario;
+//    near a saddle it is what escapes fast, where Gauss-Newton crawls
+//    (CONVERGENCE.md (e));
 //  - the step bounded by a trust region (at most kFastTrustRegion rad per
 //    joint, divided by kFastRadiusShrink after an iteration that took no
 //    trial, doubled back after one that did), so that no step jumps far from
@@ -23,7 +29,7 @@
 //    limits: the longest that decreases P enough (Armijo) while P has been
 //    falling along the trials before it (a rise marks a hump of P the flow
 //    would not cross).
-// Measured on 200 random robots (test_newton_accuracy, CONVERGENCE.md): 199
+// Measured on 200 random robots (test_newton_accuracy, CONVERGENCE.md): all
 // land on the point where a long Euler run settles, to 1e-8 rad.
 //
 // GroupOptim: fast_group_solver.hpp (Newton steps along the constraint of
@@ -64,6 +70,13 @@ template <typename Scalar>
 inline constexpr Scalar kFastTrustRegion = Scalar(0.25);
 template <typename Scalar>
 inline constexpr Scalar kFastRadiusShrink = Scalar(8);
+
+/// The first iterations of LocalOptim, in which a Hessian that is not
+/// positive definite gets the Gauss-Newton step (the flow's direction) rather
+/// than the modified Newton step: measured on 200 random robots, 10 and 15
+/// both keep every one in the Euler flow's basin (CONVERGENCE.md (e)); 15 is
+/// half the iteration cap.
+inline constexpr int kFastFlowIterations = 15;
 
 /// Residual below which an iterate counts as stationary (relative to 1).
 template <typename Scalar>
@@ -185,7 +198,9 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     // -db/dq exactly (the Hessian of P, potential_hessian.hpp), and the
     // Newton step on it, modified where H is not positive definite
     // (modified_newton.hpp) so that it always descends on P; the Gauss-Newton
-    // step (A_e is SPD) is the fallback trial direction.
+    // step (A_e is SPD: the flow's direction in P's own metric) is the
+    // direction of the first iterations where H is not positive definite,
+    // and the fallback.
     MatJ H;
     localHessian(pe, ws, q, b_T_goal, H);
     bool modified = false;
@@ -198,17 +213,19 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     ws.chol.compute(A_e);
     const Joints d_gauss = ws.chol.solve(b0);
 
-    // The step (Newton, or Gauss-Newton in the iteration after one that
-    // took no trial) bounded to the trust region, then walked out along its
+    // The step (Newton; Gauss-Newton in the iteration after one that took
+    // no trial, and in the first iterations where H is not positive
+    // definite) bounded to the trust region, then walked out along its
     // trial fractions: the longest that decreases P enough (Armijo) is taken,
     // but only while P has been falling along the trials seen so far: a rise
     // marks a hump of P that the Euler flow would not cross. Near the minimum
     // the predicted decrease drowns in P's rounding: there the full
     // (unmodified) Newton step is taken, too short to pass a hump.
-    const Joints& direction = use_newton && d_newton.allFinite() ? d_newton : d_gauss;
+    const bool newton =
+        use_newton && (!modified || it >= kFastFlowIterations) && d_newton.allFinite();
+    const Joints& direction = newton ? d_newton : d_gauss;
     const Scalar longest = direction.cwiseAbs().maxCoeff();
     const Joints step = longest > radius ? Joints((radius / longest) * direction) : direction;
-    const bool newton = use_newton && d_newton.allFinite();
     const Scalar slack = Scalar(16) * eps * std::max(Scalar(1), std::abs(P));
     const bool resolved = b0.dot(step) > Scalar(100) * slack;
     Joints next = q;
