@@ -308,17 +308,23 @@ int main(int argc, char** argv) {
       ours.push_back(argv[i]);
   }
   coop::cli::App app("coop-bench",
-                      "coop's planner against KDL + dynamic Eigen and NLopt, side by side\n"
-                      "(host_sim/bench/RESULTS.md). Checks every peer's result first (exit 1 on\n"
-                      "a mismatch).");
-  app.option("--report", report, "write the accuracy figures and latency statistics as JSON").file();
-  app.option("--calls", calls_arg, "per-call latency (median, max) over N calls per scenario (default 200)").range(1, 1e9);
-  app.option("--worst-case", worst_arg, "N planner calls on random valid inputs (default 2000; >= 100000 documented)")
+                     "coop's planner against KDL + dynamic Eigen and NLopt, side by side\n"
+                     "(host_sim/bench/RESULTS.md). Checks every peer's result first (exit 1 on\n"
+                     "a mismatch).");
+  app.option("--report", report, "write the accuracy figures and latency statistics as JSON")
+      .file();
+  app.option("--calls", calls_arg,
+             "per-call latency (median, max) over N calls per scenario (default 200)")
+      .range(1, 1e9);
+  app.option("--worst-case", worst_arg,
+             "N planner calls on random valid inputs (default 2000; >= 100000 documented)")
       .range(0, 1e9);
-  app.option("--random", random_arg, "random scenarios of the peer comparison (default 20)").range(0, 1e6);
+  app.option("--random", random_arg, "random scenarios of the peer comparison (default 20)")
+      .range(0, 1e6);
   app.flag("--realtime", realtime, "mlockall + SCHED_FIFO for the latency runs, when permitted");
-  app.footer("Google Benchmark's own options (--benchmark_filter=..., --benchmark_min_time=...)\n"
-             "are passed to it.");
+  app.footer(
+      "Google Benchmark's own options (--benchmark_filter=..., --benchmark_min_time=...)\n"
+      "are passed to it.");
   if (const auto rc = app.parse(static_cast<int>(ours.size()), ours.data())) return *rc;
   const auto calls = static_cast<std::size_t>(calls_arg);
   const auto worst_calls = static_cast<std::size_t>(worst_arg);

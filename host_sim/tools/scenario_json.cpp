@@ -99,11 +99,11 @@ void parseParams(const json& p, const json* preset, const std::string& preset_fi
   constexpr int kDof = Model::kDof;
   if (!p.is_object()) fail("params", "expected an object");
   rejectUnknownKeys(p, "params",
-                    {"preset",       "K_trp",           "W1",           "K_obs",
-                     "W_obs",        "K_mpb",           "W3",           "q_mpb",
-                     "r_obs",        "T_itr",           "dt_itr",       "obstacle_band",
-                     "limit_margin", "K_lim",           "W_lim",        "damping_sigma",
-                     "q_tolerance",  "early_exit_qdot", "obstacle_law", "solver",
+                    {"preset",         "K_trp",           "W1",           "K_obs",
+                     "W_obs",          "K_mpb",           "W3",           "q_mpb",
+                     "r_obs",          "T_itr",           "dt_itr",       "obstacle_band",
+                     "limit_margin",   "K_lim",           "W_lim",        "damping_sigma",
+                     "q_tolerance",    "early_exit_qdot", "obstacle_law", "solver",
                      "fast_iterations"});
   const auto has = [&](const char* k) { return p.contains(k); };
   const auto at = [&](const char* k) { return "params." + std::string(k); };

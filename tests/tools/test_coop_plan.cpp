@@ -310,9 +310,9 @@ TEST(CoopPlan, ThePaperPresetIsThePapersLawWithItsEulerLoop) {
   EXPECT_EQ(paper.out, paper_spelt.out);
   EXPECT_NE(paper.out, spelt.out);  // the two laws differ here (the stick is within r_obs)
   // A fast solver on the smooth law under the paper preset: both keys win.
-  const ProcessResult fast = runProcess(
-      COOP_PLAN_BIN,
-      withParams({{"preset", "paper"}, {"obstacle_law", "smooth"}, {"solver", "fast"}}));
+  const ProcessResult fast =
+      runProcess(COOP_PLAN_BIN,
+                 withParams({{"preset", "paper"}, {"obstacle_law", "smooth"}, {"solver", "fast"}}));
   const ProcessResult fast_spelt =
       runProcess(COOP_PLAN_BIN, withParams({{"obstacle_law", "smooth"}, {"solver", "fast"}}));
   ASSERT_EQ(fast.code, 0) << fast.err;
@@ -326,8 +326,7 @@ TEST(CoopPlan, BadPresetsAreOneLineErrors) {
   } cases[] = {
       {json::parse(withParams({{"preset", "fast"}})), "params.preset: expected"},
       {json::parse(withParams({{"preset", 1}})), "params.preset: expected"},
-      {json::parse(withParams({{"obstacle_law", "paper"}, {"solver", "fast"}})),
-       "params.solver"},
+      {json::parse(withParams({{"obstacle_law", "paper"}, {"solver", "fast"}})), "params.solver"},
   };
   for (const auto& c : cases) {
     const ProcessResult r = runProcess(COOP_PLAN_BIN, c.doc.dump());

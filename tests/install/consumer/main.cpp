@@ -16,7 +16,8 @@ int planOnce() {
   static PlannerWorkspace<double> ws;
   static LocalResult<double> local;
   JointVector<double> q;
-  for (int i = 0; i < PandaModel::kDof; ++i) q(i) = PandaModel::kQReady[static_cast<std::size_t>(i)];
+  for (int i = 0; i < PandaModel::kDof; ++i)
+    q(i) = PandaModel::kQReady[static_cast<std::size_t>(i)];
   ObstacleSet<double> obstacles;
   const Status s = localOptim(team[0], params, ws, q, w_T_goal, obstacles, local);
   if (s != Status::kOk) return 1;
