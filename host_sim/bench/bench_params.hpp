@@ -14,8 +14,7 @@ inline Params<double> smoothParams(double horizon) {
   return p;
 }
 
-/// The default preset (the smooth law with the fast solver, its default
-/// iteration cap), spelt out: the bench's rows say what they run.
+/// The smooth law with the fast solver (its default iteration cap).
 inline Params<double> fastParams() {
   Params<double> p = smoothParams(5.0);
   p.solver = Solver::kFast;

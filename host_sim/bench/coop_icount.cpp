@@ -1,8 +1,8 @@
 // coop-icount SCENARIO local|group [float|double] [fast]: one planner call in a
 // noinline wrapper, for `valgrind --tool=callgrind --toggle-collect=coopIcountCall`
 // (tests/bench/icount.cmake). Without `fast`: the paper preset (paperParams(),
-// the paper's law and Euler loop); `fast`: the default (the smooth law with the
-// Newton solver). Prints the status.
+// the paper's law and Euler loop); `fast`: the smooth law with the Newton
+// solver. Prints the status.
 #include <cstdio>
 #include <cstring>
 #include <string>

@@ -1,6 +1,7 @@
 #include "scenario_json.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 #include "coop/cli/strict_json.hpp"
 
@@ -82,20 +83,29 @@ const json& required(const json& obj, const char* key, const std::string& field)
   return obj[key];
 }
 
-/// The preset named by `"preset"` (at the top level or in "params"):
-/// "default" (Params{}) or "paper" (paperParams(): the paper's switched law
-/// and its 500-step Euler loop, whatever the default becomes). The other
-/// params keys override the preset's values.
-template <typename Model>
-Params<double, Model> presetParams(const json& preset, const std::string& field) {
-  if (preset == "default") return Params<double, Model>{};
-  if (preset == "paper") return paperParams<double, Model>();
+/// The parameter set a scenario's params start from: `"preset"` at the top
+/// level or in "params", "default" (Params{}) or "paper" (paperParams(): the
+/// paper's switched law and its 500-step Euler loop, whatever the default
+/// becomes); "default" when absent. The other params keys override it.
+enum class Preset : std::uint8_t { kDefault, kPaper };
+
+Preset parsePreset(const json& doc, const json& params) {
+  const json* preset = doc.contains("preset") ? &doc["preset"] : nullptr;
+  std::string field = "preset";
+  if (params.is_object() && params.contains("preset")) {
+    if (preset != nullptr && *preset != params["preset"]) {
+      fail("params.preset", "differs from the top-level \"preset\" (give it once)");
+    }
+    preset = &params["preset"];
+    field = "params.preset";
+  }
+  if (preset == nullptr || *preset == "default") return Preset::kDefault;
+  if (*preset == "paper") return Preset::kPaper;
   fail(field, "expected \"default\" or \"paper\"");
 }
 
 template <typename Model>
-void parseParams(const json& p, const json* preset, const std::string& preset_field,
-                 Params<double, Model>& out) {
+void parseParams(const json& p, Preset preset, Params<double, Model>& out) {
   constexpr int kDof = Model::kDof;
   if (!p.is_object()) fail("params", "expected an object");
   rejectUnknownKeys(p, "params",
@@ -107,7 +117,7 @@ void parseParams(const json& p, const json* preset, const std::string& preset_fi
                      "fast_iterations"});
   const auto has = [&](const char* k) { return p.contains(k); };
   const auto at = [&](const char* k) { return "params." + std::string(k); };
-  if (preset != nullptr) out = presetParams<Model>(*preset, preset_field);
+  out = preset == Preset::kPaper ? paperParams<double, Model>() : Params<double, Model>{};
   if (has("K_trp")) out.K_trp = matrix<6>(p["K_trp"], at("K_trp"));
   if (has("W1")) out.W1 = matrix<6>(p["W1"], at("W1"));
   if (has("K_obs")) out.K_obs = matrix<3>(p["K_obs"], at("K_obs"));
@@ -249,21 +259,9 @@ Scenario parseScenario(const json& doc) {
   }
   const json no_params = json::object();
   const json& params = doc.contains("params") ? doc["params"] : no_params;
-  const json* preset = nullptr;
-  std::string preset_field;
-  if (doc.contains("preset")) {
-    preset = &doc["preset"];
-    preset_field = "preset";
-  }
-  if (params.is_object() && params.contains("preset")) {
-    if (preset != nullptr && *preset != params["preset"]) {
-      fail("params.preset", "differs from the top-level \"preset\" (give it once)");
-    }
-    preset = &params["preset"];
-    preset_field = "params.preset";
-  }
-  if (has_model[0]) parseParams(params, preset, preset_field, std::get<0>(s.model_params));
-  if (has_model[1]) parseParams(params, preset, preset_field, std::get<1>(s.model_params));
+  const Preset preset = parsePreset(doc, params);
+  if (has_model[0]) parseParams(params, preset, std::get<0>(s.model_params));
+  if (has_model[1]) parseParams(params, preset, std::get<1>(s.model_params));
   for (std::size_t r = 0; r < robots.size(); ++r) {
     const std::string f = "robots[" + std::to_string(r) + "]";
     rejectUnknownKeys(robots[r], f, {"base", "ee_T_obj", "q", "model", "q_mpb"});

@@ -18,20 +18,19 @@ help=$("${emulator[@]}" "$robot" --help)
 grep -q -- "--model TEXT:{panda,iiwa14}" <<<"$help" || fail "--help does not list --model {panda,iiwa14}"
 grep -q "panda (Franka Emika Panda, default)" <<<"$help" || fail "--help does not name the default"
 
-err=$("${emulator[@]}" "$robot" --hub 127.0.0.1:9 --id 1 --key k --model kuka 2>&1 >/dev/null)
-rc=$?
-if [ "$rc" -ne 2 ] || [ "$(printf '%s\n' "$err" | wc -l)" -ne 1 ] || ! grep -qF -- "--model" <<<"$err"; then
-  fail "--model kuka: exit $rc, stderr: $err"
-else
-  echo "ok: --model kuka -> exit 2: $err"
-fi
+# expectMisuse FLAG VALUE: exit 2 with one line on stderr that names FLAG.
+expectMisuse() {
+  local err rc
+  err=$("${emulator[@]}" "$robot" --hub 127.0.0.1:9 --id 1 --key k "$1" "$2" 2>&1 >/dev/null)
+  rc=$?
+  if [ "$rc" -ne 2 ] || [ "$(printf '%s\n' "$err" | wc -l)" -ne 1 ] || ! grep -qF -- "$1" <<<"$err"; then
+    fail "$1 $2: exit $rc, stderr: $err"
+  else
+    echo "ok: $1 $2 -> exit 2: $err"
+  fi
+}
+expectMisuse --model kuka
 grep -q -- "--preset TEXT:{default,paper}" <<<"$help" || fail "--help does not list --preset {default,paper}"
-err=$("${emulator[@]}" "$robot" --hub 127.0.0.1:9 --id 1 --key k --preset fast 2>&1 >/dev/null)
-rc=$?
-if [ "$rc" -ne 2 ] || [ "$(printf '%s\n' "$err" | wc -l)" -ne 1 ] || ! grep -qF -- "--preset" <<<"$err"; then
-  fail "--preset fast: exit $rc, stderr: $err"
-else
-  echo "ok: --preset fast -> exit 2: $err"
-fi
+expectMisuse --preset fast
 [ "$failed" -eq 0 ] && echo "COOP ROBOT MODEL OK"
 exit "$failed"

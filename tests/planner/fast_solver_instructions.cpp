@@ -36,7 +36,7 @@ int run(int argc, char** argv) {
   std::array<RobotSetup<double>, kMaxRobots> robots{};
   Transform<double> w_T_obj;
   paperTeam<double, Model>(2, robots, w_T_obj);
-  Params<double, Model> p = paperParams<double, Model>();
+  Params<double, Model> p;
   p.obstacle_law = ObstacleLaw::kSmooth;
   p.solver = Solver::kFast;
   const JointVector<double, Model> q = Params<double, Model>::readyPose();

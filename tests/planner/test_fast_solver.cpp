@@ -30,7 +30,7 @@ const Case kCases[] = {
 };
 
 Params<double> smoothParams(Solver solver, double horizon = 5.0) {
-  Params<double> p = paperParams<double>();
+  Params<double> p;
   p.obstacle_law = ObstacleLaw::kSmooth;
   p.solver = solver;
   p.T_itr = horizon;
@@ -237,15 +237,6 @@ TEST(FastSolver, GroupOptimReachesTheDampedFixedPointNearASingularity) {
   EXPECT_EQ(compared, 16);
 }
 
-/// Inside the Panda's position limits.
-bool insideLimits(const JointVector<double>& q) {
-  for (int i = 0; i < PandaModel::kDof; ++i) {
-    const std::size_t k = std::size_t(i);
-    if (!(q(i) >= PandaModel::kQMin[k] && q(i) <= PandaModel::kQMax[k])) return false;
-  }
-  return true;
-}
-
 /// early_exit_qdot = 1e-7, as the bench runs it against the peers: the result
 /// is within the peers' accuracy (1e-6 rad) of the full run's, after no more
 /// non-stationary iterations, and inside the limits; for LocalOptim and, under
@@ -270,7 +261,7 @@ TEST(FastSolver, EarlyExitLandsWithinTheIssuesAccuracy) {
       ASSERT_EQ(localOptim(robot, early, ws, s.q_ready, s.w_T_obj, obstacles, x), Status::kOk);
       EXPECT_LT((x.q_d0 - f.q_d0).cwiseAbs().maxCoeff(), 1e-6);
       EXPECT_LE(x.convergence.steps, f.convergence.steps);
-      EXPECT_TRUE(insideLimits(x.q_d0));
+      EXPECT_EQ((validateJoints<double, PandaModel>(x.q_d0, 0.0)), Status::kOk);
       ASSERT_EQ(proposals.push(f.w_T_obj_d0), Status::kOk);
     }
     Transform<double> agreed;
@@ -285,7 +276,7 @@ TEST(FastSolver, EarlyExitLandsWithinTheIssuesAccuracy) {
       EXPECT_LT((x.q_d - f.q_d).cwiseAbs().maxCoeff(), 1e-6);
       EXPECT_LE(x.convergence.steps, f.convergence.steps);
       EXPECT_EQ(x.damped, f.damped);
-      EXPECT_TRUE(insideLimits(x.q_d));
+      EXPECT_EQ((validateJoints<double, PandaModel>(x.q_d, 0.0)), Status::kOk);
       EXPECT_LT(groupResidual(robot, full, obstacles, agreed, x.q_d), 1e-6);
     }
   }

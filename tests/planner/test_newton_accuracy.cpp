@@ -19,7 +19,7 @@ namespace {
 using tools::TeamScenario;
 
 Params<double> smooth(Solver solver) {
-  Params<double> p = paperParams<double>();
+  Params<double> p;
   p.obstacle_law = ObstacleLaw::kSmooth;
   p.solver = solver;
   return p;

@@ -20,7 +20,7 @@ constexpr double kStep = 1e-6;
 using MatJ = JointMatrix<double>;
 
 Params<double> weighted() {
-  Params<double> p = paperParams<double>();
+  Params<double> p;
   p.obstacle_law = ObstacleLaw::kSmooth;
   p.solver = Solver::kFast;
   return detail::gainWeightedParams(p);

@@ -345,7 +345,7 @@ int runModel(const Options& o, const coop::linux_target::SodiumAuthenticator& au
   }
   w_T_goal.p += coop::Vec3<double>(o.goal_offset[0], o.goal_offset[1], o.goal_offset[2]);
   return coop::linux_target::withPlanner<Model>(
-      o.planner, o.preset, g, o.horizon_s, o.period_ms / 1000.0,
+      o.planner, o.preset == "paper", g, o.horizon_s, o.period_ms / 1000.0,
       [&](auto& planner) { return runRobot(o, planner, auth, w_T_goal, q0); });
 }
 

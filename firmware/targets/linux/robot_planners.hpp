@@ -91,24 +91,20 @@ inline bool readyTcpOf(const std::string& name, Transform<double>& b_T_ee) {
 inline constexpr const char* kDefaultPreset = "default";
 
 /// Calls f(planner) with the planner named `name` for Model, its parameters
-/// those of `preset` ("default": Params{}; "paper": paperParams(), the
-/// paper's law and 500-step Euler loop; q_mpb the model's). horizon_s > 0
-/// replaces the planning horizon T_itr; period_s is the cycle period, which
-/// bounds the reference's self-motion per cycle. 2 for an unknown name.
+/// Params{} or, with paper_preset, paperParams() (the paper's law and 500-step
+/// Euler loop); q_mpb the model's. horizon_s > 0 replaces the planning
+/// horizon T_itr; period_s is the cycle period, which bounds the reference's
+/// self-motion per cycle. 2 for an unknown name.
 template <typename Model, typename F>
-int withPlanner(const std::string& name, const std::string& preset, const RobotGeometry& g,
+int withPlanner(const std::string& name, bool paper_preset, const RobotGeometry& g,
                 double horizon_s, double period_s, F&& f) {
-  if (preset != "default" && preset != "paper") {
-    std::fprintf(stderr, "coop-robot: unknown preset '%s'\n", preset.c_str());
-    return 2;
-  }
   if (name == "hold") {
     HoldPlanner<Model> p{g};
     return f(p);
   }
   if (name == "coop") {
     Params<double, Model> params =
-        preset == "paper" ? paperParams<double, Model>() : Params<double, Model>{};
+        paper_preset ? paperParams<double, Model>() : Params<double, Model>{};
     if (horizon_s > 0) params.T_itr = horizon_s;
     params.reference_period = period_s;
     // Large (workspace and results): static storage, not the stack.

@@ -12,7 +12,7 @@ int planOnce() {
   std::array<RobotSetup<double>, kMaxRobots> team{};
   Transform<double> w_T_goal;
   paperTeam<double>(2, team, w_T_goal);
-  Params<double> params = paperParams<double>();  // the paper's defaults
+  Params<double> params = paperParams<double>();  // the paper preset
   static PlannerWorkspace<double> ws;
   static LocalResult<double> local;
   JointVector<double> q;
