@@ -2,10 +2,9 @@
 # with callgrind for two obstacle positions and prints them; fails when the
 # count depends on the input by more than 1 % (it should not at all: fixed
 # iterations, every trial evaluated). Variant d: GroupOptim on its damped path,
-# which must not cost more than the stated worst case (the undamped path plus
-# the polish of a damped result, variant p). With -D MODEL=iiwa14 the iiwa 14
+# which must cost the same as the undamped path. With -D MODEL=iiwa14 the iiwa 14
 # runs instead, and only the input-independence of the count is checked (the
-# damped start and the polish variants are the Panda's).
+# damped start is the Panda's).
 # -D EXE=... -D VALGRIND=... -D OUT=dir [-D MODEL=iiwa14]
 
 # Sets `var` to callgrind's count of the functions matching `fn` in `EXE variant`.
@@ -49,13 +48,16 @@ endforeach()
 if(MODEL)
   return()
 endif()
-# The undamped path's worst case adds the polish of a result that came out damped.
-count_instructions(countedPolish p polish)
-math(EXPR worst "${count_fastGroupOptim_0} + ${polish}")
-message(STATUS "fastGroupOptim: undamped path ${count_fastGroupOptim_0}, + polish ${polish} "
-               "= ${worst}; damped path ${count_fastGroupOptim_d} instructions")
-if(count_fastGroupOptim_d GREATER worst)
-  message(FATAL_ERROR "fastGroupOptim: the damped path (${count_fastGroupOptim_d}) costs more "
-                      "than the stated worst case (${worst})")
+# Both paths run the same work (steps 1-3 and the polish): the damped count
+# must match the undamped one to 1 %.
+math(EXPR diff "${count_fastGroupOptim_0} - ${count_fastGroupOptim_d}")
+if(diff LESS 0)
+  math(EXPR diff "-${diff}")
 endif()
-message(STATUS "worst case of fastGroupOptim: ${worst} instructions")
+math(EXPR limit "${count_fastGroupOptim_0} / 100")
+message(STATUS "fastGroupOptim: undamped path ${count_fastGroupOptim_0}, damped path "
+               "${count_fastGroupOptim_d} instructions (difference ${diff})")
+if(diff GREATER limit)
+  message(FATAL_ERROR "fastGroupOptim: the damped path (${count_fastGroupOptim_d}) and the "
+                      "undamped path (${count_fastGroupOptim_0}) differ by more than 1 %")
+endif()

@@ -3,29 +3,14 @@
 // fast solver always runs fast_iterations Newton iterations with every trial
 // point evaluated, so this count is its worst case. Argument: a digit moves the
 // obstacle by that many cm; "d" starts GroupOptim near a singularity instead
-// (joint 4 at -0.4 rad, the agreement 5 cm away), where it takes the damped path;
-// "p" also runs the polish of an undamped result that came out damped
-// (detail::polishFixedPoint, kFastGroupPolishIterations), to add to the count.
+// (joint 4 at -0.4 rad, the agreement 5 cm away), where it takes the damped path.
 // A second argument "iiwa14" runs the iiwa 14 instead of the Panda (its own
-// paper set-up; the obstacle variants only: the damped start and the polish
-// are the Panda's worst-case accounting).
+// paper set-up; the obstacle variants only).
 #include <cstdio>
 #include <cstring>
 #include <type_traits>
 
 #include "coop/planner.hpp"
-
-namespace {
-// Out of line, so that callgrind can toggle on it (fast_solver_instructions.cmake).
-__attribute__((noinline)) bool countedPolish(const coop::RobotSetup<double>& robot,
-                                             const coop::Params<double>& p,
-                                             coop::PlannerWorkspace<double>& ws,
-                                             const coop::Transform<double>& b_T_obj_d,
-                                             coop::JointVector<double>& q) {
-  return coop::detail::polishFixedPoint(robot, p, ws, b_T_obj_d,
-                                        coop::detail::kFastGroupPolishIterations, q);
-}
-}  // namespace
 
 namespace {
 
@@ -70,15 +55,6 @@ int run(int argc, char** argv) {
     if (!group.damped) return 1;
   } else {
     b = groupOptim(robots[0], p, ws, q, local.w_T_obj_d0, obstacles, group);
-  }
-  if constexpr (kPanda) {
-    if (argc > 1 && argv[1][0] == 'p') {
-      detail::prepare(p, robots[0], obstacles, ws);
-      JointVector<double> q_polished = group.q_d;
-      (void)countedPolish(robots[0], p, ws, robots[0].w_T_b.inverse() * local.w_T_obj_d0,
-                          q_polished);
-      std::printf("polish moved the result by %.3g rad\n", (q_polished - group.q_d).norm());
-    }
   }
   std::printf("local %s (%d iterations), group %s (%d iterations)\n", toString(a),
               local.convergence.steps, toString(b), group.convergence.steps);

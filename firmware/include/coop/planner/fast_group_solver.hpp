@@ -42,34 +42,36 @@
 // So every accepted iterate is on the curve and P only decreases along them
 // (to rounding);
 // the result is the local minimum the Euler flow reaches from the same side.
-//  4. Polish: Newton steps on the fixed point of the loop itself, qdot(q) = 0
-//     with qdot Alg. 2's coordinated step (damping included, the original
-//     parameters), the Jacobian by forward differences; each takes the
-//     longest of a fixed set of fractions that reduces |qdot|, or, where none
-//     does (a kink of the damping rule), one Euler step of the loop. After
-//     steps 1-3 there are kFastGroupPolishIterations of them, only where
-//     their result is damped (the approach ended undamped, the point on the
-//     curve is not): elsewhere qdot = 0 there already.
+//  4. Polish: kFastGroupPolishIterations Newton steps on the fixed point of
+//     the loop itself, qdot(q) = 0 with qdot Alg. 2's coordinated step
+//     (damping included, the original parameters), the Jacobian by forward
+//     differences; each takes the longest of a fixed set of fractions that
+//     reduces |qdot|, or, where none does (a kink of the damping rule), one
+//     Euler step of the loop. From an undamped point on the curve it moves
+//     nothing measurable (qdot = 0 there already) unless the point came out
+//     damped.
 // The damped path. Where the 6x6 inverse is damped (sigma_min(J_obj) <
 // damping_sigma) the loop stops off the curve, at x~ = mu^2 lambda / K_trp,
-// where steps 1-3 would not go. So when the approach ends damped, the solver
-// runs as many approach steps again and then kFastGroupDampedIterations
-// polish steps instead of steps 1-3 (result.damped tells that the result is
-// damped). Measured on 32 near-stretched starts (CONVERGENCE.md): 31 reach
-// the 50 s Euler run's result to 5e-10 rad; one, with joint 4 within 0.01 rad
-// of its limit, stops 0.65 rad away with |qdot| = 0.085, which last_qdot
-// reports.
+// where steps 1-3 would not go (restored onto the curve of a nearly stretched
+// arm, q jumps by up to 2.9 rad). So when the approach ends damped, the polish
+// starts from the approach's end instead (result.damped tells that the result
+// is damped). Steps 1-3 still run, on a copy of q whose result is dropped:
+// both paths do the same work, so the cycle costs the same near a singularity
+// as anywhere else. Measured on the 16 near-stretched starts of
+// test_fast_solver: all reach the 50 s Euler run's damped fixed point to
+// 6e-14 rad.
 //
-// Cost: the approach steps, then min(params.fast_iterations,
+// Cost, the same for every input: the approach steps, min(params.fast_iterations,
 // kFastGroupIterations) iterations that each evaluate the same terms (the
-// system and its exact Hessian at q, every
-// trial with its restoration), unless early_exit_qdot > 0 stops them, and the
-// polish steps where that result is damped; or, on the damped path, the
-// approach steps twice and kFastGroupDampedIterations polish steps.
-// fast_solver_instructions.cmake counts each part.
+// system and its exact Hessian at q, every trial with its restoration), and
+// the polish steps with every fraction and the Euler step evaluated. Only
+// early_exit_qdot > 0 shortens it (the iterations stop at a minimum below it,
+// and the polish is skipped where that point is undamped and still).
+// fast_solver_instructions.cmake counts both paths.
 // Results: convergence.steps = iterations whose start was not stationary (KKT
 // residual above fastTolerance (1 + |Theta|)), last_qdot = |qdot| of Alg. 2's
-// step at the result with the original parameters.
+// step at the result with the original parameters; on the damped path steps
+// = the polish iterations.
 
 #include <Eigen/LU>
 
@@ -101,10 +103,10 @@ constexpr Scalar fastGroupFraction(int k) {
 template <typename Scalar>
 inline constexpr Scalar kFastGroupTrustRegion = Scalar(0.25);
 
-/// Newton steps on the Euler loop's fixed point qdot(q) = 0 at the end of
-/// the undamped path, and in the damped path (after as many approach steps again).
-inline constexpr int kFastGroupPolishIterations = 2;
-inline constexpr int kFastGroupDampedIterations = 10;
+/// Newton steps on the Euler loop's fixed point qdot(q) = 0, on either path.
+/// Measured: 3 reach the 50 s Euler run's damped fixed point to 8e-10 rad on
+/// the 16 near-stretched starts of test_fast_solver, 4 to 5e-14; 2 miss one by 2e-5.
+inline constexpr int kFastGroupPolishIterations = 4;
 /// The Euler step [s] the damped path takes where no Newton fraction reduces |qdot|.
 template <typename Scalar>
 inline constexpr Scalar kFastGroupFallbackDt = Scalar(0.05);
@@ -194,15 +196,15 @@ bool polishFixedPoint(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
       next_clamped = ok ? (trial - free).cwiseAbs().maxCoeff() > Scalar(0) : next_clamped;
       taken = taken || ok;
     }
-    if (!taken) {
-      // No fraction reduced |qdot| (a kink of the damping or a limit ramp):
-      // one Euler step of the loop itself, which always heads for its fixed point.
-      const Joints free = q + kFastGroupFallbackDt<Scalar> * v;
-      next_q = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
-      next_clamped = (next_q - free).cwiseAbs().maxCoeff() > Scalar(0);
-      (void)coordinatedStep(robot, params, ws, next_q, b_T_obj_d, true, scratch);
-      next_v = ws.qdot;
-    }
+    // Where no fraction reduced |qdot| (a kink of the damping or a limit
+    // ramp): one Euler step of the loop itself, which always heads for its
+    // fixed point. Evaluated either way, so that every iteration costs the same.
+    const Joints free = q + kFastGroupFallbackDt<Scalar> * v;
+    const Joints euler = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+    (void)coordinatedStep(robot, params, ws, euler, b_T_obj_d, true, scratch);
+    next_q = taken ? next_q : euler;
+    next_v = taken ? next_v : Joints(ws.qdot);
+    next_clamped = taken ? next_clamped : (euler - free).cwiseAbs().maxCoeff() > Scalar(0);
     q = next_q;
     v = next_v;
     clamped = clamped || next_clamped;
@@ -234,28 +236,22 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   // The approach: Alg. 2's own flow, in coarse steps, until it is close to the
   // constraint (x~ shrinks by (1 - K_trp dt)^n: to 4 % for the paper's gains).
   prepare(params, robot, w_obstacles, ws);
-  // kFastGroupApproachSteps coarse steps of the loop; returns the last step's mu^2.
-  auto approach = [&](bool cold_start) {
-    Scalar mu2 = Scalar(0);
-    for (int k = 0; k < kFastGroupApproachSteps; ++k) {
-      mu2 = coordinatedStep(robot, params, ws, q, b_T_obj_d, cold_start && k == 0,
-                            result.convergence.switches)
-                .mu2;
-      result.clamped = integrateClamped(ws, kFastGroupApproachDt<Scalar>, q) || result.clamped;
-    }
-    return mu2;
-  };
-  // Damped where the approach ends: the fixed point is off the curve, so the
-  // damped path (step 4 of the header comment) replaces steps 1-3.
-  const bool damped_path = approach(true) > Scalar(0);
-  if (damped_path) (void)approach(false);
-  prepare(pe, robot, w_obstacles, ws);
-  const int newton_iterations =
-      damped_path ? 0 : std::min(params.fast_iterations, kFastGroupIterations);
-  if (!damped_path) {
-    result.clamped =
-        restoreConstraint(robot, ws, b_T_obj_d, kFastGroupProjections, q) || result.clamped;
+  Scalar approach_mu2 = Scalar(0);
+  for (int k = 0; k < kFastGroupApproachSteps; ++k) {
+    approach_mu2 =
+        coordinatedStep(robot, params, ws, q, b_T_obj_d, k == 0, result.convergence.switches).mu2;
+    result.clamped = integrateClamped(ws, kFastGroupApproachDt<Scalar>, q) || result.clamped;
   }
+  // Damped where the approach ends: the fixed point is off the curve, where
+  // steps 1-3 do not go, so the polish starts from the approach's end instead.
+  // Steps 1-3 run either way, so that both paths cost the same.
+  const bool damped_path = approach_mu2 > Scalar(0);
+  const Joints q_approach = q;
+  const bool approach_clamped = result.clamped;
+  prepare(pe, robot, w_obstacles, ws);
+  const int newton_iterations = std::min(params.fast_iterations, kFastGroupIterations);
+  result.clamped =
+      restoreConstraint(robot, ws, b_T_obj_d, kFastGroupProjections, q) || result.clamped;
   Scalar P = potential(robot, pe, ws, q, b_T_obj_d, kGroupFirstPoi, false);
 
   for (int it = 0; it < newton_iterations; ++it) {
@@ -346,14 +342,23 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     result.clamped = result.clamped || next_clamped;
   }
 
-  // The coordinated step of Alg. 2 at the result, with the original
-  // parameters: how far the paper's loop would still move from here. Where
-  // the result is damped, the polish moves it to the loop's damped fixed point.
+  // Step 4, the polish on Alg. 2's own step with the original parameters:
+  // from the damped approach's end to the loop's damped fixed point, or from
+  // the point on the curve, where qdot = 0 already unless it came out damped.
+  // An early exit skips it where the point on the curve is undamped and still.
   prepare(params, robot, w_obstacles, ws);
+  if (damped_path) {
+    q = q_approach;
+    result.clamped = approach_clamped;
+    result.convergence.steps = kFastGroupPolishIterations;
+  }
   Scalar mu2 = coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch_switches).mu2;
-  if (damped_path || mu2 > Scalar(0)) {
-    const int polish = damped_path ? kFastGroupDampedIterations : kFastGroupPolishIterations;
-    result.clamped = polishFixedPoint(robot, params, ws, b_T_obj_d, polish, q) || result.clamped;
+  const bool still = params.early_exit_qdot > Scalar(0) && !damped_path && mu2 == Scalar(0) &&
+                     ws.qdot.norm() < params.early_exit_qdot;
+  if (!still) {
+    result.clamped =
+        polishFixedPoint(robot, params, ws, b_T_obj_d, kFastGroupPolishIterations, q) ||
+        result.clamped;
     mu2 = coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch_switches).mu2;
   }
   if (!q.allFinite() || !ws.qdot.allFinite()) return Status::kNonFinite;
