@@ -84,9 +84,9 @@ const json& required(const json& obj, const char* key, const std::string& field)
 }
 
 /// The parameter set a scenario's params start from: `"preset"` at the top
-/// level or in "params", "default" (Params{}) or "paper" (paperParams(): the
-/// paper's switched law and its 500-step Euler loop, whatever the default
-/// becomes); "default" when absent. The other params keys override it.
+/// level or in "params", "default" (Params{}: the smooth law and the fast
+/// solver) or "paper" (paperParams(): the paper's switched law and its
+/// 500-step Euler loop); "default" when absent. The other params keys override it.
 enum class Preset : std::uint8_t { kDefault, kPaper };
 
 Preset parsePreset(const json& doc, const json& params) {

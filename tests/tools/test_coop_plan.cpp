@@ -283,14 +283,19 @@ std::string withParams(const json& extra) {
   return doc.dump();
 }
 
-TEST(CoopPlan, TheEulerSolverIsTheDefault) {
+TEST(CoopPlan, TheFastSolverOnTheSmoothLawIsTheDefault) {
   const ProcessResult a = runProcess(COOP_PLAN_BIN, paperScenario());
-  const ProcessResult b = runProcess(COOP_PLAN_BIN, withParams({{"solver", "euler"}}));
+  const ProcessResult b =
+      runProcess(COOP_PLAN_BIN, withParams({{"obstacle_law", "smooth"}, {"solver", "fast"}}));
   const ProcessResult c = runProcess(COOP_PLAN_BIN, withParams({{"preset", "default"}}));
+  const ProcessResult euler = runProcess(COOP_PLAN_BIN, withParams({{"solver", "euler"}}));
+  ASSERT_EQ(a.code, 0) << a.err;
   ASSERT_EQ(b.code, 0) << b.err;
   ASSERT_EQ(c.code, 0) << c.err;
+  ASSERT_EQ(euler.code, 0) << euler.err;
   EXPECT_EQ(a.out, b.out);
   EXPECT_EQ(a.out, c.out);
+  EXPECT_NE(a.out, euler.out);  // the 5 s Euler loop has not settled where the solver stops
 }
 
 TEST(CoopPlan, ThePaperPresetIsThePapersLawWithItsEulerLoop) {

@@ -101,8 +101,9 @@ std::optional<int> parseArgs(int argc, char** argv, Options& o) {
       .choices({coop::PandaModel::kName, coop::Iiwa14Model::kName});
   app.option("--planner", o.planner, COOP_ROBOT_PLANNER_HELP).choices({"coop", "hold"});
   app.option("--preset", o.preset,
-             "the coop planner's preset: 'paper' (the paper's switched law and 500-step\n"
-             "Euler loop) or 'default' (the planner's defaults: today the same)")
+             "the coop planner's preset: 'default' (the smooth law, Newton steps to the\n"
+             "loop's stationary point) or 'paper' (the paper's switched law and 500-step\n"
+             "Euler loop)")
       .choices({"default", "paper"});
   app.option("--horizon-s", o.horizon_s, "planning horizon T_itr [s] (default: the paper's 5)")
       .range(1e-3, 1000);

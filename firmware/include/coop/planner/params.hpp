@@ -3,10 +3,10 @@
 // paper's (Section 5.1): K_trp = 3, W1 = 1, K_obs = 2, W_obs = 30, r_obs = 0.3 m,
 // K_mpb = 1, W3 = 0.2, T_itr = 5 s, dt_itr = 0.01 s, q_mpb = the ready pose.
 // A gain or weight is a full matrix; a scalar means scalar * identity.
-// paperParams() is the `paper` preset (DESIGN.md): the paper's switched law and
-// its 500-step Euler loop. `Params{}` is the same today: the smooth law with
-// the Newton solver (Solver::kFast) becomes the default once its cycle runs in
-// constant work on every path (CONVERGENCE.md, "The default").
+// `Params{}` is the default preset (DESIGN.md): the smooth law solved by
+// Newton steps (Solver::kFast, fast_solver.hpp), constant work on every path.
+// paperParams() is the `paper` preset: the paper's switched law and its
+// 500-step Euler loop.
 
 #include <cstdint>
 
@@ -22,9 +22,10 @@ enum class ObstacleLaw : std::uint8_t {
 
 /// How a planner call finds its stationary point.
 enum class Solver : std::uint8_t {
-  kEuler = 0,  ///< the paper's fixed-step loop (T_itr / dt_itr steps), the default
+  kEuler = 0,  ///< the paper's fixed-step loop (T_itr / dt_itr steps)
   kFast = 1,   ///< Newton steps with a line search on the same stationary point
-               ///< (fast_solver.hpp); needs the smooth law and scalar-like gains
+               ///< (fast_solver.hpp), the default; needs the smooth law and
+               ///< scalar-like gains
 };
 
 /// The hard cap of the fast solver's iterations (bounds its worst case).
@@ -49,10 +50,10 @@ struct Params {
   Scalar dt_itr = Scalar(0.01);                  ///< iteration step [s]
   Joints q_mpb = readyPose();                    ///< best-manipulability pose [rad]
 
-  ObstacleLaw obstacle_law = ObstacleLaw::kPaper;
+  ObstacleLaw obstacle_law = ObstacleLaw::kSmooth;
   Scalar obstacle_band = Scalar(0.05);  ///< smooth law's ramp width [m]
 
-  Solver solver = Solver::kEuler;
+  Solver solver = Solver::kFast;
   /// Iterations of the fast LocalOptim (each: one Newton step with a line
   /// search), 1..kMaxFastIterations; it always runs all of them unless
   /// early_exit_qdot > 0. GroupOptim runs at most kFastGroupIterations of them.
