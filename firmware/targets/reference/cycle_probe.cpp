@@ -1,6 +1,7 @@
-// coop-cycle-probe [--model panda|iiwa14] [--segments] SCENARIO|all: runs
-// robot 1's coordinated cycle of one CycleScenario (or of each in turn) once
-// per scenario, for the Panda (default) or the iiwa 14.
+// coop-cycle-probe [--model panda|iiwa14] [--preset paper|default] [--segments]
+// SCENARIO|all: runs robot 1's coordinated cycle of one CycleScenario (or of
+// each in turn) once per scenario, for the Panda (default) or the iiwa 14,
+// with the images' paper preset (default) or the planner's default preset.
 //   valgrind --tool=callgrind --toggle-collect=coopHostCycle coop-cycle-probe NAME
 // counts the host instructions of exactly one cycle (callgrind_cycle.sh).
 // With --segments each phase is bracketed by coopMeasureBegin/End and
@@ -39,6 +40,7 @@ struct SegmentProbe {
 coop::targets::CycleState<double, coop::PandaModel> g_panda;
 coop::targets::CycleState<double, coop::Iiwa14Model> g_iiwa14;
 bool g_is_iiwa14 = false;
+bool g_default_preset = false;
 bool g_segments = false;
 const char* g_name = "";
 
@@ -69,13 +71,22 @@ int main(int argc, char** argv) {
     }
     arg += 2;
   }
+  if (arg + 1 < argc && std::strcmp(argv[arg], "--preset") == 0) {
+    g_default_preset = std::strcmp(argv[arg + 1], "default") == 0;
+    if (!g_default_preset && std::strcmp(argv[arg + 1], "paper") != 0) {
+      std::fprintf(stderr, "coop-cycle-probe: unknown preset '%s'\n", argv[arg + 1]);
+      return 2;
+    }
+    arg += 2;
+  }
   if (arg < argc && std::strcmp(argv[arg], "--segments") == 0) {
     g_segments = true;
     ++arg;
   }
   if (arg + 1 != argc) {
     std::fprintf(stderr,
-                 "usage: coop-cycle-probe [--model panda|iiwa14] [--segments] SCENARIO|all\n"
+                 "usage: coop-cycle-probe [--model panda|iiwa14] [--preset paper|default] "
+                 "[--segments] SCENARIO|all\n"
                  "scenarios:");
     for (const auto s : coop::targets::kAllCycleScenarios) {
       std::fprintf(stderr, " %s", coop::targets::toString(s));
@@ -91,8 +102,10 @@ int main(int argc, char** argv) {
     if (!all && std::strcmp(argv[arg], g_name) != 0) continue;
     if (g_is_iiwa14) {
       coop::targets::prepareCycle(s, g_iiwa14);
+      if (g_default_preset) g_iiwa14.params = coop::Params<double, coop::Iiwa14Model>{};
     } else {
       coop::targets::prepareCycle(s, g_panda);
+      if (g_default_preset) g_panda.params = coop::Params<double, coop::PandaModel>{};
     }
     const int rc = coopHostCycle();
     const double q_d0 = g_is_iiwa14 ? g_iiwa14.group.q_d(0) : g_panda.group.q_d(0);
