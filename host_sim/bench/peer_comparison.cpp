@@ -171,13 +171,13 @@ ScenarioComparison compare(const Scenario<double>& s, bool random) {
     const Reference& ref = kind == Kind::kLocal ? c.local : c.group;
     if (!ref.usable()) continue;
     const bool local = kind == Kind::kLocal;
-    c.rows.push_back(coopRow("coop default (Params{})",
-                             local ? "coop_default_local" : "coop_default_group", kind,
-                             Params<double>(), s, ref));
-    c.rows.push_back(coopRow("coop fast solver (smooth law)",
-                             local ? "coop_fast_local" : "coop_fast_group", kind, fastParams(), s,
-                             ref));
-    c.rows.push_back(coopRow("coop fast solver, early exit (residual < 1e-7)",
+    c.rows.push_back(coopRow("coop paper preset (paperParams(): 500 Euler steps)",
+                             local ? "coop_paper_local" : "coop_paper_group", kind,
+                             paperParams<double>(), s, ref));
+    c.rows.push_back(coopRow("coop default (Params{}: smooth law, fast solver)",
+                             local ? "coop_fast_local" : "coop_fast_group", kind, Params<double>(),
+                             s, ref));
+    c.rows.push_back(coopRow("coop default, early exit (residual < 1e-7)",
                              local ? "coop_fastexit_local" : "coop_fastexit_group", kind,
                              fastEarlyExitParams(), s, ref));
     for (const PeerSpec& spec : kPeers) {

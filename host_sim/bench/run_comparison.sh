@@ -84,7 +84,7 @@ for s, acc in rep["accuracy"].items():
     c5 = us(f"optimum_coop5s/double/{s}")
     h = acc["coop_horizon_needed"]
     c4 = us(f"optimum_coop_1e-4/double/{s}")
-    L.append(f"| coop LocalOptim, 5 s horizon (the default) | {fmt(c5)} | {ratio(c5, c4)} | {acc['coop5_to_fixed']:.1e} | 500 |")
+    L.append(f"| coop LocalOptim, 5 s horizon (the paper preset's) | {fmt(c5)} | {ratio(c5, c4)} | {acc['coop5_to_fixed']:.1e} | 500 |")
     L.append(f"| coop LocalOptim, {h:.0f} s horizon (first to reach 1e-4) | {fmt(c4)} | 1.0x | < 1e-4 | {int(h * 100)} |")
     cf = us(f"coop_local/fast/{s}")
     L.append(f"| coop LocalOptim, fast solver | {fmt(cf)} | {ratio(cf, c4)} | {acc['fast_to_fixed']:.1e} | cap 30 iterations |")
@@ -122,14 +122,14 @@ for s in [k for k, v in peers.items() if not v["random"]]:
              f"GroupOptim {p['group_reference']['horizon']:.0f} s, |qdot| {p['group_reference']['last_qdot']:.1e}"
              f"{' (damped)' if p['group_reference']['damped'] else ''}. "
              f"Constraint Jacobian vs central differences: {p['constraint_fd_error']:.1e} (relative).\n")
-    L.append("| solver | problem | median per call [us] | ratio to coop fast | ratio to coop early exit | ratio to coop default | evaluations to 1e-6 | distance at stop [rad] | own end [rad] | beyond limits [rad] |")
+    L.append("| solver | problem | median per call [us] | ratio to coop default | ratio to coop early exit | ratio to coop paper preset | evaluations to 1e-6 | distance at stop [rad] | own end [rad] | beyond limits [rad] |")
     L.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for r in rows_of(s):
         t = us(f"peers/{r['key']}/{s}")
         ev = str(r["evaluations"]) if r["coop"] or r["reached"] else f"not reached (closest {r['closest']:.1e})"
         L.append(f"| {r['label']} | {problem(r['kind'])} | {fmt(t)} | {ratio(t, coop_time(s, r['kind'], 'fast'))} | "
                  f"{ratio(t, coop_time(s, r['kind'], 'fastexit'))} | "
-                 f"{ratio(t, coop_time(s, r['kind'], 'default'))} | {ev} | {e(r['at_stop'])} | "
+                 f"{ratio(t, coop_time(s, r['kind'], 'paper'))} | {ev} | {e(r['at_stop'])} | "
                  f"{'' if r['coop'] else e(r['own_distance'])} | {'' if r['coop'] else e(r['limit_excess'])} |")
 rand = [k for k, v in peers.items() if v["random"]]
 if rand:
@@ -140,7 +140,7 @@ if rand:
              f"|qdot| >= 1e-9 after 480 s, or damped). Per solver over the usable ones: the median of the "
              f"per-scenario times, of the per-scenario ratios, of the evaluations (reached runs only) and of "
              f"the distances at stop; 'beyond limits' is the maximum.\n")
-    L.append("| solver | problem | median per call [us] | median ratio to coop fast | median ratio to coop early exit | median ratio to coop default | median evaluations to 1e-6 | reached 1e-6 | median distance at stop [rad] | max beyond limits [rad] |")
+    L.append("| solver | problem | median per call [us] | median ratio to coop default | median ratio to coop early exit | median ratio to coop paper preset | median evaluations to 1e-6 | reached 1e-6 | median distance at stop [rad] | max beyond limits [rad] |")
     L.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     order = []
     for s in rand:
@@ -152,7 +152,7 @@ if rand:
         times = [us(f"peers/{r['key']}/{s}") for s, r in rs]
         rf = [t / coop_time(s, kind, "fast") for (s, r), t in zip(rs, times) if t and coop_time(s, kind, "fast")]
         rx = [t / coop_time(s, kind, "fastexit") for (s, r), t in zip(rs, times) if t and coop_time(s, kind, "fastexit")]
-        rd = [t / coop_time(s, kind, "default") for (s, r), t in zip(rs, times) if t and coop_time(s, kind, "default")]
+        rd = [t / coop_time(s, kind, "paper") for (s, r), t in zip(rs, times) if t and coop_time(s, kind, "paper")]
         evs = [r["evaluations"] for s, r in rs if r["coop"] or r["reached"]]
         reached = sum(1 for s, r in rs if r["reached"])
         coop = rs[0][1]["coop"]

@@ -66,7 +66,7 @@
 // system and its exact Hessian at q, every trial with its restoration), and
 // the polish steps with every fraction and the Euler step evaluated. Only
 // early_exit_qdot > 0 shortens it (the iterations stop at a minimum below it,
-// and the polish is skipped where that point is undamped and still).
+// and the polish is skipped where that point is undamped).
 // fast_solver_instructions.cmake counts both paths.
 // Results: convergence.steps = iterations whose start was not stationary (KKT
 // residual above fastTolerance (1 + |Theta|)), last_qdot = |qdot| of Alg. 2's
@@ -345,7 +345,8 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   // Step 4, the polish on Alg. 2's own step with the original parameters:
   // from the damped approach's end to the loop's damped fixed point, or from
   // the point on the curve, where qdot = 0 already unless it came out damped.
-  // An early exit skips it where the point on the curve is undamped and still.
+  // An early exit skips it where the point on the curve is undamped (there
+  // the Newton phase's KKT residual is already below early_exit_qdot).
   prepare(params, robot, w_obstacles, ws);
   if (damped_path) {
     q = q_approach;
@@ -353,9 +354,8 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     result.convergence.steps = kFastGroupPolishIterations;
   }
   Scalar mu2 = coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch_switches).mu2;
-  const bool still = params.early_exit_qdot > Scalar(0) && !damped_path && mu2 == Scalar(0) &&
-                     ws.qdot.norm() < params.early_exit_qdot;
-  if (!still) {
+  const bool skip = params.early_exit_qdot > Scalar(0) && !damped_path && mu2 == Scalar(0);
+  if (!skip) {
     result.clamped =
         polishFixedPoint(robot, params, ws, b_T_obj_d, kFastGroupPolishIterations, q) ||
         result.clamped;
