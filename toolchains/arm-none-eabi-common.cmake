@@ -14,7 +14,7 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 # -ffunction-sections/-fdata-sections + --gc-sections keep only what is used.
 # No exceptions, no RTTI, no thread-safe statics (no OS), no atexit.
 set(COOP_BARE_METAL_FLAGS
-    "${COOP_CPU_FLAGS} -mthumb -ffunction-sections -fdata-sections -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-use-cxa-atexit -fno-math-errno -DCOOP_PLANNER_COMPACT=1 -DCOOP_PLANNER_NO_FAST_SOLVER=1")
+    "${COOP_CPU_FLAGS} -mthumb -ffunction-sections -fdata-sections -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-use-cxa-atexit -fno-math-errno -DCOOP_PLANNER_COMPACT=1")
 set(CMAKE_C_FLAGS_INIT "${COOP_CPU_FLAGS} -mthumb -ffunction-sections -fdata-sections")
 set(CMAKE_CXX_FLAGS_INIT "${COOP_BARE_METAL_FLAGS}")
 set(CMAKE_ASM_FLAGS_INIT "${COOP_CPU_FLAGS} -mthumb")

@@ -101,6 +101,10 @@ int imageMain() {
   for (std::size_t i = 0; i < coop::targets::kCycleScenarioCount; ++i) {
     const coop::targets::CycleScenario scenario = coop::targets::kAllCycleScenarios[i];
     coop::targets::prepareCycle(scenario, g_state);
+    // The fast solver with the smooth law (to become the default in
+    // params.hpp; local to the image until then).
+    g_state.params.solver = coop::Solver::kFast;
+    g_state.params.obstacle_law = coop::ObstacleLaw::kSmooth;
     MarkerProbe probe;
     probe.scenario = coop::targets::toString(scenario);
     const coop::targets::CycleStatus st = coop::targets::runCycle(g_state, probe);
