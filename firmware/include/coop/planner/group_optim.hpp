@@ -34,6 +34,9 @@ Status groupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& 
 #endif
   }
 
+#if defined(COOP_PLANNER_NO_EULER_SOLVER)
+  return Status::kInvalidArgument;  // Solver::kEuler left out of this build (flash-constrained)
+#else
   detail::prepare(params, robot, w_obstacles, ws);
   const Transform<Scalar> b_T_obj_d = robot.w_T_b.inverse() * w_T_obj_d;
   const Scalar dt = params.dt_itr;
@@ -63,6 +66,7 @@ Status groupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& 
   result.limit_active = result.limit_active || result.clamped;
   out = result;
   return Status::kOk;
+#endif
 }
 
 }  // namespace coop

@@ -31,6 +31,9 @@ Status localOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& 
 #endif
   }
 
+#if defined(COOP_PLANNER_NO_EULER_SOLVER)
+  return Status::kInvalidArgument;  // Solver::kEuler left out of this build (flash-constrained)
+#else
   detail::prepare(params, robot, w_obstacles, ws);
   const Transform<Scalar> b_T_goal = robot.w_T_b.inverse() * w_T_goal;
   const Scalar dt = params.dt_itr;
@@ -64,6 +67,7 @@ Status localOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& 
   result.limit_active = result.limit_active || result.clamped;
   out = result;
   return Status::kOk;
+#endif
 }
 
 }  // namespace coop
