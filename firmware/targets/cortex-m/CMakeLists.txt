@@ -99,7 +99,18 @@ coop_add_memory_test(coop_kinematics_image 16384 65536)
 if(NOT COOP_HAVE_PLANNER)
   return()
 endif()
-coop_add_image(coop_planner_image planner_image.cpp)
+# COOP_PLANNER_OPT (from the toolchain, e.g. -Os): the planner's localOptim and
+# groupOptim in their own translation unit with these extra flags (flash);
+# empty: the planner is compiled inside planner_image.cpp with the image's flags.
+set(COOP_PLANNER_OPT "${COOP_PLANNER_OPT}" CACHE STRING "Extra flags of the planner image's planner (empty: one translation unit)")
+if(COOP_PLANNER_OPT)
+  coop_add_image(coop_planner_image planner_image.cpp planner_instances.cpp
+                 DEFINES COOP_IMAGE_SPLIT_PLANNER)
+  separate_arguments(coop_planner_opt UNIX_COMMAND "${COOP_PLANNER_OPT}")
+  set_source_files_properties(planner_instances.cpp PROPERTIES COMPILE_OPTIONS "${coop_planner_opt}")
+else()
+  coop_add_image(coop_planner_image planner_image.cpp)
+endif()
 add_test(NAME cortex_m.${cycle_check} COMMAND coop_planner_image)
 set_tests_properties(cortex_m.${cycle_check} PROPERTIES TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "PASS")
