@@ -5,9 +5,37 @@
 
 #include <cmath>
 
+#include "coop/kinematics/sincos.hpp"
 #include "coop/kinematics/types.hpp"
 
 namespace coop {
+
+namespace transform_detail {
+/// sin and cos of a rotation angle: the C library's, or, where
+/// COOP_ROTATION_OWN_SINCOS is defined (the bare-metal images, GCC: libm's
+/// sin/cos cost 4 KB of flash there and are needed nowhere else), the C
+/// library's for an angle known at compile time (folded by the compiler, as
+/// before) and coop's sinCos (sincos.hpp, within about 1 ulp) for any other.
+#if defined(COOP_ROTATION_OWN_SINCOS)
+#define COOP_ROTATION_INLINE inline __attribute__((always_inline))
+#else
+#define COOP_ROTATION_INLINE
+#endif
+template <typename Scalar>
+COOP_ROTATION_INLINE void rotationSinCos(Scalar angle, Scalar& s, Scalar& c) {
+#if defined(COOP_ROTATION_OWN_SINCOS)
+  if (__builtin_constant_p(angle)) {
+    c = std::cos(angle);
+    s = std::sin(angle);
+  } else {
+    sinCos(angle, s, c);
+  }
+#else
+  c = std::cos(angle);
+  s = std::sin(angle);
+#endif
+}
+}  // namespace transform_detail
 
 template <typename Scalar>
 struct Transform {
@@ -59,9 +87,10 @@ struct Transform {
 
 /// Rotation about x by angle [rad].
 template <typename Scalar>
-Mat3<Scalar> rotX(Scalar angle) {
-  const Scalar c = std::cos(angle);
-  const Scalar s = std::sin(angle);
+COOP_ROTATION_INLINE Mat3<Scalar> rotX(Scalar angle) {
+  Scalar s;
+  Scalar c;
+  transform_detail::rotationSinCos(angle, s, c);
   Mat3<Scalar> m;
   m << Scalar(1), Scalar(0), Scalar(0), Scalar(0), c, -s, Scalar(0), s, c;
   return m;
@@ -69,9 +98,10 @@ Mat3<Scalar> rotX(Scalar angle) {
 
 /// Rotation about z by angle [rad].
 template <typename Scalar>
-Mat3<Scalar> rotZ(Scalar angle) {
-  const Scalar c = std::cos(angle);
-  const Scalar s = std::sin(angle);
+COOP_ROTATION_INLINE Mat3<Scalar> rotZ(Scalar angle) {
+  Scalar s;
+  Scalar c;
+  transform_detail::rotationSinCos(angle, s, c);
   Mat3<Scalar> m;
   m << c, -s, Scalar(0), s, c, Scalar(0), Scalar(0), Scalar(0), Scalar(1);
   return m;
