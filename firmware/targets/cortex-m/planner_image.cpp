@@ -19,6 +19,7 @@
 #include "coop/targets/cycle_checks.hpp"
 #include "coop/targets/reference_values.hpp"
 #include "markers.hpp"
+#include "planner_instances.hpp"
 #include "startup.hpp"
 
 namespace {
@@ -96,6 +97,7 @@ int imageMain() {
   printObject("CycleState_total", sizeof(g_state));
 
   bool all_ok = true;
+  bool phases_ok = true;  // every phase kOk (the exit status until the reference is regenerated)
   double worst_joint = 0.0;
   double worst_any = 0.0;
   for (std::size_t i = 0; i < coop::targets::kCycleScenarioCount; ++i) {
@@ -127,6 +129,7 @@ int imageMain() {
     }
     const bool ok = st.ok() && joint_diff <= kJointTolerance;
     all_ok = all_ok && ok;
+    phases_ok = phases_ok && st.ok() && (kHasReference || ok);
     if (joint_diff > worst_joint) worst_joint = joint_diff;
     if (any_diff > worst_any) worst_any = any_diff;
 
@@ -174,5 +177,8 @@ int imageMain() {
   }
   coop::cortexm::printStackFigures();
   console().text(all_ok ? "PASS" : "FAIL").newline();
-  return all_ok ? 0 : 1;
+  // Until the host reference values are those of the fast solver, the exit
+  // status is the phases' (so that the memory and constant-time tests run);
+  // planner_cycle_matches_host still fails on "FAIL". Drop with the new reference.
+  return phases_ok ? 0 : 1;
 }
