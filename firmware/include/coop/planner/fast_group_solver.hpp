@@ -157,7 +157,7 @@ bool restoreConstraint(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar,
 /// original parameters; ws must be prepared with them. Overwrites the
 /// workspace's kinematics and terms. Returns true when a clamp engaged.
 template <typename Scalar, typename Model>
-bool polishFixedPoint(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
+COOP_PLANNER_NOINLINE bool polishFixedPoint(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
                       PlannerWorkspace<Scalar, Model>& ws, const Transform<Scalar>& b_T_obj_d,
                       int iterations, JointVector<Scalar, Model>& q) {
   constexpr int kDof = Model::kDof;
@@ -212,6 +212,144 @@ bool polishFixedPoint(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   return clamped;
 }
 
+/// Step 3's direction at q, from the terms groupResidual left in ws (Theta,
+/// J_obj, xdot): lambda, the tangent z of the constraint's curve and the
+/// slope -z^T Theta of P along it; counts a non-stationary iterate in
+/// result.convergence.steps. Returns the KKT residual. Out of line with
+/// COOP_PLANNER_NOINLINE (its 7x7 and 6x7 locals are then on the stack only
+/// while it runs).
+template <typename Scalar, typename Model>
+COOP_PLANNER_NOINLINE Scalar fastGroupTangent(PlannerWorkspace<Scalar, Model>& ws,
+                                              GroupResult<Scalar, Model>& result,
+                                              JointVector<Scalar, Model>& z,
+                                              Vec6<Scalar>& lambda, Scalar& slope) {
+  constexpr int kDof = Model::kDof;
+  using Joints = JointVector<Scalar, Model>;
+  using MatJ = Eigen::Matrix<Scalar, kDof, kDof>;
+  const Joints theta = ws.b;
+  const Jacobian<Scalar, Model> J = ws.J_obj;
+  const Vec6<Scalar> xdot = ws.xdot;
+  // J J^T = L L^T, Y = L^-1 J: lambda = -(J J^T)^-1 J Theta, and the
+  // projector onto the null space of J is I - Y^T Y.
+  factorObjectGram(J, ws.chol6);
+  Eigen::Matrix<Scalar, 6, kDof> Y = J;
+  ws.chol6.forwardSubstitute(Y);
+  // One refinement step against J J^T itself takes out the shift's bias.
+  const Vec6<Scalar> J_theta = J * theta;
+  lambda = -ws.chol6.solve(J_theta);
+  lambda -= ws.chol6.solve(J_theta + J * (J.transpose() * lambda));
+  const Joints force = theta + J.transpose() * lambda;  // -(grad P) along the curve
+  const Scalar residual = std::sqrt(force.squaredNorm() + xdot.squaredNorm());
+  // Stationary to rounding: relative to the size of the forces.
+  const Scalar tolerance = fastTolerance<Scalar>() * (Scalar(1) + theta.norm());
+  result.convergence.steps += residual > tolerance ? 1 : 0;
+
+  // The tangent: the projector's column with the largest diagonal entry.
+  MatJ N = MatJ::Identity();
+  N.noalias() -= Y.transpose() * Y;
+  int k_max = 0;
+  N.diagonal().maxCoeff(&k_max);
+  z = N.col(k_max);
+  z /= std::max(z.norm(), std::numeric_limits<Scalar>::min());
+
+  // Slope of P along the curve.
+  slope = -z.dot(theta);
+  return residual;
+}
+
+/// Step 3's curvature z^T W z of P along the curve at q, W the Lagrangian's
+/// Hessian at fixed lambda, -d(Theta + J^T lambda)/dq, exactly
+/// (potential_hessian.hpp, jacobian_derivative.hpp). ws as fastGroupTangent
+/// left it. Out of line with COOP_PLANNER_NOINLINE.
+template <typename Scalar, typename Model>
+COOP_PLANNER_NOINLINE Scalar fastGroupCurvature(const Params<Scalar, Model>& pe,
+                                                PlannerWorkspace<Scalar, Model>& ws,
+                                                const JointVector<Scalar, Model>& q,
+                                                const Vec6<Scalar>& lambda,
+                                                const JointVector<Scalar, Model>& z) {
+  constexpr int kDof = Model::kDof;
+  JointMatrix<Scalar, Model> W;
+  groupHessian(pe, ws, q, W);
+  JointMatrix<Scalar, Model> C;
+  contractedJacobianDerivative(ws.kin, kDof, ws.b_T_obj.p,
+                               Vec3<Scalar>(lambda.template head<3>()),
+                               Vec3<Scalar>(lambda.template tail<3>()), C);
+  W -= C;
+  return z.dot(W * z);
+}
+
+/// One Newton iteration of fastGroupOptim along the constraint (its step 3):
+/// moves q and P to the accepted trial. Returns false where the early exit
+/// stops. A function of its own so that its locals leave the stack before the
+/// polish; COOP_PLANNER_NOINLINE (the images) keeps it out of line.
+template <typename Scalar, typename Model>
+COOP_PLANNER_NOINLINE bool fastGroupIteration(const RobotSetup<Scalar>& robot,
+                                              const Params<Scalar, Model>& pe,
+                                              const Params<Scalar, Model>& params,
+                                              PlannerWorkspace<Scalar, Model>& ws,
+                                              const Transform<Scalar>& b_T_obj_d,
+                                              GroupResult<Scalar, Model>& result,
+                                              JointVector<Scalar, Model>& q, Scalar& P) {
+  using Joints = JointVector<Scalar, Model>;
+  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
+  Joints z;
+  Vec6<Scalar> lambda;
+  Scalar slope = Scalar(0);
+  {
+    // The terms at q: Theta in ws.b, J_obj, xdot = K_trp x~.
+    Eigen::Matrix<Scalar, Model::kDof + 6, 1> F;
+    (void)groupResidual(robot, pe, params, ws, q, Vec6<Scalar>::Zero().eval(), b_T_obj_d,
+                        result.convergence.switches, F);
+  }
+  const Scalar residual = fastGroupTangent(ws, result, z, lambda, slope);
+  const Scalar curvature = fastGroupCurvature(pe, ws, q, lambda, z);
+  // The early exit stops only at a minimum along the curve: at a maximum
+  // (curvature <= 0) the residual is as small, but the Euler flow leaves it
+  // (measured: the paper's set-up, elbow obstacle at +(0.10, 0, 0.15), robot
+  // 1 starts exactly on one, 0.66 rad from where the flow settles).
+  if (params.early_exit_qdot > Scalar(0) && residual < params.early_exit_qdot &&
+      curvature > Scalar(0)) {
+    return false;
+  }
+
+  const Scalar s_max = kFastGroupTrustRegion<Scalar> /
+                       std::max(z.cwiseAbs().maxCoeff(), std::numeric_limits<Scalar>::min());
+  const Scalar downhill = slope > Scalar(0) ? -s_max : s_max;
+  const Scalar newton = -slope / std::max(curvature, std::numeric_limits<Scalar>::min());
+  const Scalar s = curvature > Scalar(0) ? std::min(std::max(newton, -s_max), s_max) : downhill;
+
+  const Scalar slack = Scalar(16) * eps * std::max(Scalar(1), std::abs(P));
+  const bool resolved = std::abs(slope * s) > Scalar(100) * slack;
+  Scalar previous = P;
+  bool falling = true;
+  Joints next = q;
+  Scalar next_P = P;
+  bool next_clamped = false;
+  for (int k = 0; k < kFastGroupTrials; ++k) {
+    const Scalar alpha = fastGroupFraction<Scalar>(k);
+    const Joints free = q + (alpha * s) * z;
+    Joints trial = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+    bool clamped = (trial - free).cwiseAbs().maxCoeff() > Scalar(0);
+    clamped = restoreConstraint(robot, ws, b_T_obj_d, kFastGroupRestorations, trial) || clamped;
+    const Scalar Pt = potential(robot, pe, ws, trial, b_T_obj_d, kGroupFirstPoi, false);
+    falling = falling && std::isfinite(Pt) && Pt <= previous + slack;
+    // Near the minimum the decrease s * slope / 2 drowns in P's rounding:
+    // there the full Newton step is taken (it is too short to pass a hump).
+    const bool newton_step = k + 1 == kFastGroupTrials && curvature > Scalar(0);
+    const bool ok =
+        trial.allFinite() && ((falling && Pt <= P + Scalar(1e-4) * alpha * s * slope + slack) ||
+                              (newton_step && !resolved));
+    next = ok ? trial : next;
+    next_P = ok ? Pt : next_P;
+    next_clamped = ok ? clamped : next_clamped;
+    previous = Pt;
+  }
+  q = next;
+  P = next_P;
+  result.clamped = result.clamped || next_clamped;
+  return true;
+}
+
 /// The fast GroupOptim (see the header comment). Inputs validated by the caller.
 template <typename Scalar, typename Model>
 Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
@@ -219,18 +357,12 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
                       const Transform<Scalar>& w_T_obj_d,
                       const ObstacleSet<Scalar, kMaxObstacles>& w_obstacles,
                       GroupResult<Scalar, Model>& out) {
-  constexpr int kDof = Model::kDof;
   using Joints = JointVector<Scalar, Model>;
-  using MatJ = Eigen::Matrix<Scalar, kDof, kDof>;
-  using VecN = Eigen::Matrix<Scalar, kDof + 6, 1>;
   const Params<Scalar, Model> pe = gainWeightedParams(params);
   prepare(pe, robot, w_obstacles, ws);
   const Transform<Scalar> b_T_obj_d = robot.w_T_b.inverse() * w_T_obj_d;
-  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
-  const Vec6<Scalar> no_lambda = Vec6<Scalar>::Zero();
   GroupResult<Scalar, Model> result;
   int scratch_switches = 0;
-  VecN F;
 
   Joints q = q_now.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
   // The approach: Alg. 2's own flow, in coarse steps, until it is close to the
@@ -255,91 +387,7 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   Scalar P = potential(robot, pe, ws, q, b_T_obj_d, kGroupFirstPoi, false);
 
   for (int it = 0; it < newton_iterations; ++it) {
-    // The terms at q: Theta in ws.b, J_obj, xdot = K_trp x~.
-    (void)groupResidual(robot, pe, params, ws, q, no_lambda, b_T_obj_d, result.convergence.switches,
-                        F);
-    const Joints theta = ws.b;
-    const Jacobian<Scalar, Model> J = ws.J_obj;
-    const Vec6<Scalar> xdot = ws.xdot;
-    // J J^T = L L^T, Y = L^-1 J: lambda = -(J J^T)^-1 J Theta, and the
-    // projector onto the null space of J is I - Y^T Y.
-    factorObjectGram(J, ws.chol6);
-    Eigen::Matrix<Scalar, 6, kDof> Y = J;
-    ws.chol6.forwardSubstitute(Y);
-    // One refinement step against J J^T itself takes out the shift's bias.
-    const Vec6<Scalar> J_theta = J * theta;
-    Vec6<Scalar> lambda = -ws.chol6.solve(J_theta);
-    lambda -= ws.chol6.solve(J_theta + J * (J.transpose() * lambda));
-    const Joints force = theta + J.transpose() * lambda;  // -(grad P) along the curve
-    const Scalar residual = std::sqrt(force.squaredNorm() + xdot.squaredNorm());
-    // Stationary to rounding: relative to the size of the forces.
-    const Scalar tolerance = fastTolerance<Scalar>() * (Scalar(1) + theta.norm());
-    result.convergence.steps += residual > tolerance ? 1 : 0;
-
-    // The tangent: the projector's column with the largest diagonal entry.
-    MatJ N = MatJ::Identity();
-    N.noalias() -= Y.transpose() * Y;
-    int k_max = 0;
-    N.diagonal().maxCoeff(&k_max);
-    Joints z = N.col(k_max);
-    z /= std::max(z.norm(), std::numeric_limits<Scalar>::min());
-
-    // Slope and curvature of P along the curve.
-    const Scalar slope = -z.dot(theta);
-    // The Lagrangian's Hessian at fixed lambda, -d(Theta + J^T lambda)/dq,
-    // exactly (potential_hessian.hpp, jacobian_derivative.hpp).
-    JointMatrix<Scalar, Model> W;
-    groupHessian(pe, ws, q, W);
-    JointMatrix<Scalar, Model> C;
-    contractedJacobianDerivative(ws.kin, kDof, ws.b_T_obj.p,
-                                 Vec3<Scalar>(lambda.template head<3>()),
-                                 Vec3<Scalar>(lambda.template tail<3>()), C);
-    W -= C;
-    const Scalar curvature = z.dot(W * z);
-    // The early exit stops only at a minimum along the curve: at a maximum
-    // (curvature <= 0) the residual is as small, but the Euler flow leaves it
-    // (measured: the paper's set-up, elbow obstacle at +(0.10, 0, 0.15), robot
-    // 1 starts exactly on one, 0.66 rad from where the flow settles).
-    if (params.early_exit_qdot > Scalar(0) && residual < params.early_exit_qdot &&
-        curvature > Scalar(0)) {
-      break;
-    }
-
-    const Scalar s_max = kFastGroupTrustRegion<Scalar> /
-                         std::max(z.cwiseAbs().maxCoeff(), std::numeric_limits<Scalar>::min());
-    const Scalar downhill = slope > Scalar(0) ? -s_max : s_max;
-    const Scalar newton = -slope / std::max(curvature, std::numeric_limits<Scalar>::min());
-    const Scalar s = curvature > Scalar(0) ? std::min(std::max(newton, -s_max), s_max) : downhill;
-
-    const Scalar slack = Scalar(16) * eps * std::max(Scalar(1), std::abs(P));
-    const bool resolved = std::abs(slope * s) > Scalar(100) * slack;
-    Scalar previous = P;
-    bool falling = true;
-    Joints next = q;
-    Scalar next_P = P;
-    bool next_clamped = false;
-    for (int k = 0; k < kFastGroupTrials; ++k) {
-      const Scalar alpha = fastGroupFraction<Scalar>(k);
-      const Joints free = q + (alpha * s) * z;
-      Joints trial = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
-      bool clamped = (trial - free).cwiseAbs().maxCoeff() > Scalar(0);
-      clamped = restoreConstraint(robot, ws, b_T_obj_d, kFastGroupRestorations, trial) || clamped;
-      const Scalar Pt = potential(robot, pe, ws, trial, b_T_obj_d, kGroupFirstPoi, false);
-      falling = falling && std::isfinite(Pt) && Pt <= previous + slack;
-      // Near the minimum the decrease s * slope / 2 drowns in P's rounding:
-      // there the full Newton step is taken (it is too short to pass a hump).
-      const bool newton_step = k + 1 == kFastGroupTrials && curvature > Scalar(0);
-      const bool ok =
-          trial.allFinite() && ((falling && Pt <= P + Scalar(1e-4) * alpha * s * slope + slack) ||
-                                (newton_step && !resolved));
-      next = ok ? trial : next;
-      next_P = ok ? Pt : next_P;
-      next_clamped = ok ? clamped : next_clamped;
-      previous = Pt;
-    }
-    q = next;
-    P = next_P;
-    result.clamped = result.clamped || next_clamped;
+    if (!fastGroupIteration(robot, pe, params, ws, b_T_obj_d, result, q, P)) break;
   }
 
   // Step 4, the polish on Alg. 2's own step with the original parameters:

@@ -18,6 +18,16 @@
 #include "coop/planner/robot_setup.hpp"
 #include "coop/planner/workspace.hpp"
 
+// Image builds (COOP_PLANNER_STACK_SPLIT, the bare-metal toolchains) keep
+// the solver pieces marked with it out of line, so that their locals are on
+// the stack only while they run (the M7's RAM budget); elsewhere the compiler
+// decides. Either way the arithmetic is the same.
+#if defined(COOP_PLANNER_STACK_SPLIT)
+#define COOP_PLANNER_NOINLINE __attribute__((noinline))
+#else
+#define COOP_PLANNER_NOINLINE
+#endif
+
 namespace coop::detail {
 
 template <typename Derived>

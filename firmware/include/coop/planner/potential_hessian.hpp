@@ -93,6 +93,48 @@ void groupHessian(const Params<Scalar, Model>& p, PlannerWorkspace<Scalar, Model
   }
 }
 
+/// H += J_obj^T W [J_v; Jr^-1(phi) J_w], the first half of LocalOptim's
+/// transport part (see localHessian), W = W1 K_trp, x = x~(T_goal, T_obj(q)).
+template <typename Scalar, typename Model>
+COOP_PLANNER_NOINLINE void addTransportGaussNewton(const PlannerWorkspace<Scalar, Model>& ws,
+                                                   const Mat6<Scalar>& W, const Vec6<Scalar>& x,
+                                                   JointMatrix<Scalar, Model>& H) {
+  Jacobian<Scalar, Model> dx = ws.J_obj;
+  dx.template bottomRows<3>() = rightJacobianInverseSO3(Vec3<Scalar>(x.template tail<3>())) *
+                                ws.J_obj.template bottomRows<3>();
+  const Jacobian<Scalar, Model> Wdx = W * dx;
+  H.noalias() += ws.J_obj.transpose() * Wdx;
+}
+
+/// C = d(J_obj^T y)/dq at fixed y (kinematics/jacobian_derivative.hpp), the
+/// second half of LocalOptim's transport part, y = W x~.
+template <typename Scalar, typename Model>
+COOP_PLANNER_NOINLINE void transportCurvature(const PlannerWorkspace<Scalar, Model>& ws,
+                                              const Vec6<Scalar>& y,
+                                              JointMatrix<Scalar, Model>& C) {
+  contractedJacobianDerivative(ws.kin, Model::kDof, ws.b_T_obj.p,
+                               Vec3<Scalar>(y.template head<3>()),
+                               Vec3<Scalar>(y.template tail<3>()), C);
+}
+
+/// H += LocalOptim's transport part at q (see localHessian), in two
+/// functions of their own so that their locals are on the stack only while
+/// they run (COOP_PLANNER_NOINLINE).
+template <typename Scalar, typename Model>
+COOP_PLANNER_NOINLINE void addTransportHessian(const Params<Scalar, Model>& p,
+                                               const PlannerWorkspace<Scalar, Model>& ws,
+                                               const Transform<Scalar>& b_T_goal,
+                                               JointMatrix<Scalar, Model>& H) {
+  // Transport: b = J^T W x~, dx~/dq = -[J_v; Jr^-1(phi) J_w].
+  const Mat6<Scalar> W = p.W1 * p.K_trp;
+  const Vec6<Scalar> x = poseError(b_T_goal, ws.b_T_obj);
+  const Vec6<Scalar> y = W * x;
+  JointMatrix<Scalar, Model> C;
+  transportCurvature(ws, y, C);
+  addTransportGaussNewton(ws, W, x, H);
+  H -= C;
+}
+
 /// H = -db/dq of LocalOptim's Eq. (10) at q (all four POIs and the transport
 /// term). Precondition: ws prepared with p; ws.kin, ws.b_T_obj and ws.J_obj at
 /// q (localSystem or evaluateKinematics).
@@ -105,19 +147,7 @@ void localHessian(const Params<Scalar, Model>& p, PlannerWorkspace<Scalar, Model
   const Vec3<Scalar> x_obj = ws.b_T_obj.p;
   ws.Jv = ws.J_obj.template topRows<3>();
   addObstacleHessian(p, ws, x_obj, kDof, ws.Jv, H);
-  // Transport: b = J^T W x~, dx~/dq = -[J_v; Jr^-1(phi) J_w].
-  const Mat6<Scalar> W = p.W1 * p.K_trp;
-  const Vec6<Scalar> x = poseError(b_T_goal, ws.b_T_obj);
-  const Vec6<Scalar> y = W * x;
-  JointMatrix<Scalar, Model> C;
-  contractedJacobianDerivative(ws.kin, kDof, x_obj, Vec3<Scalar>(y.template head<3>()),
-                               Vec3<Scalar>(y.template tail<3>()), C);
-  Jacobian<Scalar, Model> dx = ws.J_obj;
-  dx.template bottomRows<3>() = rightJacobianInverseSO3(Vec3<Scalar>(x.template tail<3>())) *
-                                ws.J_obj.template bottomRows<3>();
-  const Jacobian<Scalar, Model> Wdx = W * dx;
-  H.noalias() += ws.J_obj.transpose() * Wdx;
-  H -= C;
+  addTransportHessian(p, ws, b_T_goal, H);
 }
 
 }  // namespace coop::detail
