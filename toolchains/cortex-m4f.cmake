@@ -6,4 +6,9 @@ set(COOP_QEMU_MACHINE mps2-an386)
 set(COOP_QEMU_CPU cortex-m4)
 set(COOP_TARGET_SCALAR float)
 set(COOP_TARGET_CLOCK_MHZ 168)
+# The planner (localOptim, groupOptim) at -Os in its own translation unit
+# (firmware/targets/cortex-m/CMakeLists.txt): at -O2 the Panda image is
+# 64 976 B, too close to the 64 KiB budget; -Os costs about 37 % more
+# instructions per cycle. The M7 keeps one translation unit at -O2.
+set(COOP_PLANNER_OPT -Os)
 include(${CMAKE_CURRENT_LIST_DIR}/arm-none-eabi-common.cmake)
