@@ -24,7 +24,7 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 # RAM (static + stack <= 16 KiB; the fast solver's frames put the M7 Panda
 # image at 18.8 KB): COOP_PLANNER_STACK_SPLIT keeps the fast solver's pieces
 # out of line (COOP_PLANNER_NOINLINE), so that their locals are on the stack
-# only while they run (M7 Panda stack 8 656 -> see the README figures).
+# only while they run (M7 Panda stack 8 656 -> 6 064 B).
 set(COOP_IMAGE_BUDGET_FLAGS
     "-DCOOP_PLANNER_NO_EULER_SOLVER=1 -DEIGEN_UNROLLING_LIMIT=0 -DCOOP_ROTATION_OWN_SINCOS=1 -DCOOP_PLANNER_STACK_SPLIT=1")
 # -ffunction-sections/-fdata-sections + --gc-sections keep only what is used.
