@@ -57,12 +57,12 @@ if(NOT CMAKE_CROSSCOMPILING AND NOT COOP_SANITIZE)
                      obstacle_at_every_poi near_singularity near_joint_limits)
     set_tests_properties(embedded.host_cycle_constant_time_iiwa14 PROPERTIES
                          PASS_REGULAR_EXPRESSION "CONSTANT TIME OK" TIMEOUT 300)
-    # The planner's default preset (the fast solver; the images run the paper's).
-    add_test(NAME embedded.host_cycle_constant_time_default
+    # The paper preset (500 + 500 Euler steps) likewise.
+    add_test(NAME embedded.host_cycle_constant_time_paper
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference/callgrind_cycle.sh 1 ${COOP_VALGRIND}
-                     $<TARGET_FILE:coop-cycle-probe> --preset default paper_stick no_obstacle
+                     $<TARGET_FILE:coop-cycle-probe> --preset paper paper_stick no_obstacle
                      obstacle_at_every_poi near_singularity near_joint_limits)
-    set_tests_properties(embedded.host_cycle_constant_time_default PROPERTIES
+    set_tests_properties(embedded.host_cycle_constant_time_paper PROPERTIES
                          PASS_REGULAR_EXPRESSION "CONSTANT TIME OK" TIMEOUT 300)
   endif()
 endif()

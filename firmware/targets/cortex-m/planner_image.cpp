@@ -97,16 +97,11 @@ int imageMain() {
   printObject("CycleState_total", sizeof(g_state));
 
   bool all_ok = true;
-  bool phases_ok = true;  // every phase kOk (the exit status until the reference is regenerated)
   double worst_joint = 0.0;
   double worst_any = 0.0;
   for (std::size_t i = 0; i < coop::targets::kCycleScenarioCount; ++i) {
     const coop::targets::CycleScenario scenario = coop::targets::kAllCycleScenarios[i];
     coop::targets::prepareCycle(scenario, g_state);
-    // The fast solver with the smooth law (to become the default in
-    // params.hpp; local to the image until then).
-    g_state.params.solver = coop::Solver::kFast;
-    g_state.params.obstacle_law = coop::ObstacleLaw::kSmooth;
     MarkerProbe probe;
     probe.scenario = coop::targets::toString(scenario);
     const coop::targets::CycleStatus st = coop::targets::runCycle(g_state, probe);
@@ -129,7 +124,6 @@ int imageMain() {
     }
     const bool ok = st.ok() && joint_diff <= kJointTolerance;
     all_ok = all_ok && ok;
-    phases_ok = phases_ok && st.ok() && (kHasReference || ok);
     if (joint_diff > worst_joint) worst_joint = joint_diff;
     if (any_diff > worst_any) worst_any = any_diff;
 
@@ -177,8 +171,5 @@ int imageMain() {
   }
   coop::cortexm::printStackFigures();
   console().text(all_ok ? "PASS" : "FAIL").newline();
-  // Until the host reference values are those of the fast solver, the exit
-  // status is the phases' (so that the memory and constant-time tests run);
-  // planner_cycle_matches_host still fails on "FAIL". Drop with the new reference.
-  return phases_ok ? 0 : 1;
+  return all_ok ? 0 : 1;
 }

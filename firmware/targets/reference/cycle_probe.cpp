@@ -1,7 +1,7 @@
-// coop-cycle-probe [--model panda|iiwa14] [--preset paper|default] [--segments]
+// coop-cycle-probe [--model panda|iiwa14] [--preset default|paper] [--segments]
 // SCENARIO|all: runs robot 1's coordinated cycle of one CycleScenario (or of
 // each in turn) once per scenario, for the Panda (default) or the iiwa 14,
-// with the images' paper preset (default) or the planner's default preset.
+// with the planner's default preset (as the images) or the paper preset.
 //   valgrind --tool=callgrind --toggle-collect=coopHostCycle coop-cycle-probe NAME
 // counts the host instructions of exactly one cycle (callgrind_cycle.sh).
 // With --segments each phase is bracketed by coopMeasureBegin/End and
@@ -40,7 +40,7 @@ struct SegmentProbe {
 coop::targets::CycleState<double, coop::PandaModel> g_panda;
 coop::targets::CycleState<double, coop::Iiwa14Model> g_iiwa14;
 bool g_is_iiwa14 = false;
-bool g_default_preset = false;
+bool g_paper_preset = false;
 bool g_segments = false;
 const char* g_name = "";
 
@@ -72,8 +72,8 @@ int main(int argc, char** argv) {
     arg += 2;
   }
   if (arg + 1 < argc && std::strcmp(argv[arg], "--preset") == 0) {
-    g_default_preset = std::strcmp(argv[arg + 1], "default") == 0;
-    if (!g_default_preset && std::strcmp(argv[arg + 1], "paper") != 0) {
+    g_paper_preset = std::strcmp(argv[arg + 1], "paper") == 0;
+    if (!g_paper_preset && std::strcmp(argv[arg + 1], "default") != 0) {
       std::fprintf(stderr, "coop-cycle-probe: unknown preset '%s'\n", argv[arg + 1]);
       return 2;
     }
@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
   }
   if (arg + 1 != argc) {
     std::fprintf(stderr,
-                 "usage: coop-cycle-probe [--model panda|iiwa14] [--preset paper|default] "
+                 "usage: coop-cycle-probe [--model panda|iiwa14] [--preset default|paper] "
                  "[--segments] SCENARIO|all\n"
                  "scenarios:");
     for (const auto s : coop::targets::kAllCycleScenarios) {
@@ -102,10 +102,10 @@ int main(int argc, char** argv) {
     if (!all && std::strcmp(argv[arg], g_name) != 0) continue;
     if (g_is_iiwa14) {
       coop::targets::prepareCycle(s, g_iiwa14);
-      if (g_default_preset) g_iiwa14.params = coop::Params<double, coop::Iiwa14Model>{};
+      if (g_paper_preset) g_iiwa14.params = coop::paperParams<double, coop::Iiwa14Model>();
     } else {
       coop::targets::prepareCycle(s, g_panda);
-      if (g_default_preset) g_panda.params = coop::Params<double, coop::PandaModel>{};
+      if (g_paper_preset) g_panda.params = coop::paperParams<double, coop::PandaModel>();
     }
     const int rc = coopHostCycle();
     const double q_d0 = g_is_iiwa14 ? g_iiwa14.group.q_d(0) : g_panda.group.q_d(0);

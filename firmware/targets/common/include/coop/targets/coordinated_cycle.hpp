@@ -92,11 +92,10 @@ JointVector<Scalar, Model> nearJointLimits() {
 }
 
 /// Fills the inputs of robot 1's cycle for a scenario (planner scratch
-/// untouched). The images run the paper preset: the default's fast solver
-/// does not fit the Cortex-M images' 16 KiB of RAM yet (firmware/targets/README.md).
+/// untouched), with the planner's default preset.
 template <typename Scalar, typename Model = PandaModel>
 void prepareCycle(CycleScenario scenario, CycleState<Scalar, Model>& s) {
-  s.params = paperParams<Scalar, Model>();
+  s.params = Params<Scalar, Model>{};
   s.setup.w_T_b = robotBase<Scalar>(0);
   s.setup.ee_T_obj = grasp<Scalar, Model>(0);
   s.w_T_goal = initialObjectPose<Scalar, Model>();
