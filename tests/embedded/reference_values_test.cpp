@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "coop/targets/compare.hpp"
 #ifdef COOP_HAVE_PLANNER
 #include "coop/targets/coordinated_cycle.hpp"
+#include "coop/targets/cycle_checks.hpp"
 #endif
 #include "coop/targets/paper_scenario.hpp"
 #include "coop/targets/reference_values.hpp"
@@ -68,9 +70,23 @@ void expectCycleMatches(std::size_t index,
   double values[kValues];
   coop::targets::flattenCycle(*state, values);
   const double diff = coop::targets::maxAbsDifference(values, expected.data(), kValues);
-  std::printf("cycle %s (%s): max |this build - host reference| = %.3g\n",
-              coop::targets::toString(scenario), label, diff);
+  // The joints of a phase whose reference settled (isSettledJointValue).
+  double settled = 0.0;
+  for (std::size_t k = 0; k < kValues; ++k) {
+    if (coop::targets::isSettledJointValue<Scalar>(k, expected.data())) {
+      settled = std::max(settled, coop::targets::maxAbsDifference(&values[k], &expected[k], 1));
+    }
+  }
+  std::printf("cycle %s (%s): max |this build - host reference| = %.3g, settled joints %.3g\n",
+              coop::targets::toString(scenario), label, diff, settled);
+  EXPECT_TRUE(coop::targets::jointsInsideLimits(*state));
+#ifdef COOP_CROSS_TARGET
+  // Another machine: rounding moves where an unsettled loop stops.
+  EXPECT_LE(settled, tolerance) << "regenerate reference_values.hpp with coop-reference-values";
+#else
+  // The host generated the header: every value to its last printed digit.
   EXPECT_LE(diff, tolerance) << "regenerate reference_values.hpp with coop-reference-values";
+#endif
 }
 
 TEST_P(CycleReference, CoordinatedCycleMatchesTheHostComputation) {

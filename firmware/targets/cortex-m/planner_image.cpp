@@ -34,7 +34,10 @@ constexpr std::size_t kValues = coop::targets::cycleValueCount<Model>();
 // Issue 6: double targets reproduce the host to 1e-9 rad, float within 1e-3
 // rad. A float target is compared with the host's float run of the same
 // planner (kCycleValuesFloat); the planner's own float-vs-double difference is
-// printed by the host test ReferenceValues (it is not the target's).
+// printed by the host test ReferenceValues (it is not the target's). Only
+// the joints of a phase whose reference settled are compared
+// (coop::targets::isSettledJointValue); every scenario must keep its joints
+// finite and inside the limits.
 constexpr double kJointTolerance = kIsDouble ? 1e-9 : 1e-3;
 
 // Only the reference of this image's scalar is linked (1.5 KB of flash each).
@@ -107,8 +110,10 @@ int imageMain() {
     const coop::targets::CycleStatus st = coop::targets::runCycle(g_state, probe);
     coop::targets::flattenCycle(g_state, g_values);
 
-    double joint_diff = 0.0;
+    double joint_diff = 0.0;      // the settled joints (checked)
+    double unsettled_diff = 0.0;  // the others (printed)
     double any_diff = 0.0;
+    const bool inside = coop::targets::jointsInsideLimits(g_state);
     if constexpr (kHasReference) {
       const auto& expected = referenceCycle(i);
       static_assert(coop::targets::reference::kCycleValues[0].size() == kValues,
@@ -116,13 +121,14 @@ int imageMain() {
       for (std::size_t k = 0; k < kValues; ++k) {
         if (!coop::targets::isJointValue<Model>(k)) continue;
         const double d = coop::targets::maxAbsDifference(&g_values[k], &expected[k], 1);
-        if (d > joint_diff) joint_diff = d;
+        double& worst = coop::targets::isSettledJointValue<Scalar, Model>(k, expected.data())
+                            ? joint_diff
+                            : unsettled_diff;
+        if (d > worst) worst = d;
       }
       any_diff = coop::targets::maxAbsDifference(g_values, expected.data(), kValues);
-    } else if (!coop::targets::jointsInsideLimits(g_state)) {
-      joint_diff = HUGE_VAL;  // no reference: the limits and finiteness are the check
     }
-    const bool ok = st.ok() && joint_diff <= kJointTolerance;
+    const bool ok = st.ok() && inside && joint_diff <= kJointTolerance;
     all_ok = all_ok && ok;
     if (joint_diff > worst_joint) worst_joint = joint_diff;
     if (any_diff > worst_any) worst_any = any_diff;
@@ -143,18 +149,20 @@ int imageMain() {
     printJoints("q_d ", &g_values[31]);
     if constexpr (kHasReference) {
       console()
-          .text("  max |target - host|: joints ")
+          .text("  max |target - host|: settled joints ")
           .scientific(joint_diff, 3)
+          .text(" rad, unsettled joints ")
+          .scientific(unsettled_diff, 3)
           .text(" rad, all ")
-          .scientific(any_diff, 3);
-    } else {
-      console()
-          .text("  joints finite and inside the limits: ")
-          .text(joint_diff == 0.0 ? "yes" : "NO")
-          .text(", |w_T_obj(q_d) - w_T_obj_d|: ")
-          .scientific(coop::targets::heldPoseError(g_state), 3)
-          .text(" m");
+          .scientific(any_diff, 3)
+          .text(";");
     }
+    console()
+        .text("  joints finite and inside the limits: ")
+        .text(inside ? "yes" : "NO")
+        .text(", |w_T_obj(q_d) - w_T_obj_d|: ")
+        .scientific(coop::targets::heldPoseError(g_state), 3)
+        .text(" m");
     console().text(ok ? "  ok" : "  FAILED").newline();
   }
   if constexpr (kHasReference) {

@@ -167,10 +167,11 @@ CycleStatus runCycle(CycleState<Scalar, Model>& s, Probe& probe) {
 /// Number of values flattenCycle writes.
 template <typename Model = PandaModel>
 constexpr std::size_t cycleValueCount() {
-  return 2 * static_cast<std::size_t>(Model::kDof) + 2 * 12;
+  return 2 * static_cast<std::size_t>(Model::kDof) + 2 * 12 + 2;
 }
 
-/// q_d0 [rad], w_T_obj_d0 (p, row-major R), w_T_obj_d (p, R), q_d [rad].
+/// q_d0 [rad], w_T_obj_d0 (p, row-major R), w_T_obj_d (p, R), q_d [rad], then
+/// LocalOptim's and GroupOptim's last |qdot| [rad/s].
 template <typename Scalar, typename Model, typename Out>
 void flattenCycle(const CycleState<Scalar, Model>& s, Out* values) {
   std::size_t k = 0;
@@ -183,13 +184,41 @@ void flattenCycle(const CycleState<Scalar, Model>& s, Out* values) {
   pose(s.local.w_T_obj_d0);
   pose(s.w_T_obj_d);
   for (int i = 0; i < Model::kDof; ++i) values[k++] = Out(s.group.q_d(i));
+  values[k++] = Out(s.local.convergence.last_qdot);
+  values[k++] = Out(s.group.convergence.last_qdot);
 }
 
 /// Indices of the joint values (rad) among flattenCycle's values.
 template <typename Model = PandaModel>
 constexpr bool isJointValue(std::size_t index) {
   constexpr std::size_t kDof = static_cast<std::size_t>(Model::kDof);
-  return index < kDof || index >= kDof + 24;
+  return index < kDof || (index >= kDof + 24 && index < 2 * kDof + 24);
+}
+
+/// Below this last |qdot| [rad/s] of both phases a reference cycle has
+/// settled (double: 1e-6; float: 1e-2, the float solver's rounding floor):
+/// its joints are the point the planner converges to, and a target
+/// reproduces them to its tolerance. Above it the planner's own loop does not
+/// settle there (near_singularity's damped fixed point, near_joint_limits:
+/// CONVERGENCE.md (e)); the result is where a fixed amount of work stops, and
+/// rounding moves it (measured: Cortex-M7 8e-6 rad, M4F float 0.38 rad from
+/// the host's), so a target is held to the invariants there instead: every
+/// phase ok, joints finite and inside the limits.
+template <typename Scalar>
+constexpr double settledQdot() {
+  return sizeof(Scalar) >= sizeof(double) ? 1e-6 : 1e-2;
+}
+
+/// Whether value `index` of the flattened reference cycle `reference` is a
+/// joint a target must reproduce: q_d0 where the reference's LocalOptim
+/// settled, q_d where its LocalOptim and GroupOptim did (settledQdot).
+template <typename Scalar, typename Model = PandaModel>
+constexpr bool isSettledJointValue(std::size_t index, const double* reference) {
+  constexpr std::size_t kLast = cycleValueCount<Model>() - 2;
+  const bool local = reference[kLast] < settledQdot<Scalar>();
+  const bool group = local && reference[kLast + 1] < settledQdot<Scalar>();
+  return isJointValue<Model>(index) &&
+         (index < static_cast<std::size_t>(Model::kDof) ? local : group);
 }
 
 }  // namespace coop::targets
