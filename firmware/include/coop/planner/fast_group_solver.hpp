@@ -157,9 +157,11 @@ bool restoreConstraint(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar,
 /// original parameters; ws must be prepared with them. Overwrites the
 /// workspace's kinematics and terms. Returns true when a clamp engaged.
 template <typename Scalar, typename Model>
-COOP_PLANNER_NOINLINE bool polishFixedPoint(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
-                      PlannerWorkspace<Scalar, Model>& ws, const Transform<Scalar>& b_T_obj_d,
-                      int iterations, JointVector<Scalar, Model>& q) {
+COOP_PLANNER_NOINLINE bool polishFixedPoint(const RobotSetup<Scalar>& robot,
+                                            const Params<Scalar, Model>& params,
+                                            PlannerWorkspace<Scalar, Model>& ws,
+                                            const Transform<Scalar>& b_T_obj_d, int iterations,
+                                            JointVector<Scalar, Model>& q) {
   constexpr int kDof = Model::kDof;
   using Joints = JointVector<Scalar, Model>;
   using MatJ = Eigen::Matrix<Scalar, kDof, kDof>;
@@ -221,8 +223,8 @@ COOP_PLANNER_NOINLINE bool polishFixedPoint(const RobotSetup<Scalar>& robot, con
 template <typename Scalar, typename Model>
 COOP_PLANNER_NOINLINE Scalar fastGroupTangent(PlannerWorkspace<Scalar, Model>& ws,
                                               GroupResult<Scalar, Model>& result,
-                                              JointVector<Scalar, Model>& z,
-                                              Vec6<Scalar>& lambda, Scalar& slope) {
+                                              JointVector<Scalar, Model>& z, Vec6<Scalar>& lambda,
+                                              Scalar& slope) {
   constexpr int kDof = Model::kDof;
   using Joints = JointVector<Scalar, Model>;
   using MatJ = Eigen::Matrix<Scalar, kDof, kDof>;
@@ -271,8 +273,7 @@ COOP_PLANNER_NOINLINE Scalar fastGroupCurvature(const Params<Scalar, Model>& pe,
   JointMatrix<Scalar, Model> W;
   groupHessian(pe, ws, q, W);
   JointMatrix<Scalar, Model> C;
-  contractedJacobianDerivative(ws.kin, kDof, ws.b_T_obj.p,
-                               Vec3<Scalar>(lambda.template head<3>()),
+  contractedJacobianDerivative(ws.kin, kDof, ws.b_T_obj.p, Vec3<Scalar>(lambda.template head<3>()),
                                Vec3<Scalar>(lambda.template tail<3>()), C);
   W -= C;
   return z.dot(W * z);
