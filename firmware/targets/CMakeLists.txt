@@ -43,27 +43,18 @@ if(NOT CMAKE_CROSSCOMPILING AND NOT COOP_SANITIZE)
   # ASan binaries).
   find_program(COOP_VALGRIND valgrind)
   if(COOP_HAVE_PLANNER AND COOP_BUILD_TESTS AND COOP_VALGRIND AND NOT COOP_SANITIZE)
-    add_test(NAME embedded.host_cycle_constant_time
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference/callgrind_cycle.sh 1 ${COOP_VALGRIND}
-                     $<TARGET_FILE:coop-cycle-probe> paper_stick no_obstacle
-                     obstacle_at_every_poi near_singularity near_joint_limits)
-    set_tests_properties(embedded.host_cycle_constant_time PROPERTIES
-                         PASS_REGULAR_EXPRESSION "CONSTANT TIME OK" TIMEOUT 300)
-    # The same proof for the iiwa 14 (its double planner is precompiled in
-    # coop::planner; the reference values stay the Panda's).
-    add_test(NAME embedded.host_cycle_constant_time_iiwa14
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference/callgrind_cycle.sh 1 ${COOP_VALGRIND}
-                     $<TARGET_FILE:coop-cycle-probe> --model iiwa14 paper_stick no_obstacle
-                     obstacle_at_every_poi near_singularity near_joint_limits)
-    set_tests_properties(embedded.host_cycle_constant_time_iiwa14 PROPERTIES
-                         PASS_REGULAR_EXPRESSION "CONSTANT TIME OK" TIMEOUT 300)
-    # The paper preset (500 + 500 Euler steps) likewise.
-    add_test(NAME embedded.host_cycle_constant_time_paper
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference/callgrind_cycle.sh 1 ${COOP_VALGRIND}
-                     $<TARGET_FILE:coop-cycle-probe> --preset paper paper_stick no_obstacle
-                     obstacle_at_every_poi near_singularity near_joint_limits)
-    set_tests_properties(embedded.host_cycle_constant_time_paper PROPERTIES
-                         PASS_REGULAR_EXPRESSION "CONSTANT TIME OK" TIMEOUT 300)
+    # The default preset for the Panda, then the iiwa 14 (its double planner
+    # is precompiled in coop::planner; the reference values stay the
+    # Panda's), then the paper preset (500 + 500 Euler steps).
+    foreach(variant "" "_iiwa14;--model;iiwa14" "_paper;--preset;paper")
+      list(POP_FRONT variant suffix)
+      add_test(NAME embedded.host_cycle_constant_time${suffix}
+               COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference/callgrind_cycle.sh 1 ${COOP_VALGRIND}
+                       $<TARGET_FILE:coop-cycle-probe> ${variant} paper_stick no_obstacle
+                       obstacle_at_every_poi near_singularity near_joint_limits)
+      set_tests_properties(embedded.host_cycle_constant_time${suffix} PROPERTIES
+                           PASS_REGULAR_EXPRESSION "CONSTANT TIME OK" TIMEOUT 300)
+    endforeach()
   endif()
 endif()
 

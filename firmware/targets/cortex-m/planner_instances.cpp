@@ -7,5 +7,5 @@
 #include "coop/kinematics/panda_model.hpp"
 
 namespace coop {
-COOP_IMAGE_PLANNER_INSTANCES(, COOP_TARGET_SCALAR, COOP_TARGET_MODEL)
+COOP_PLANNER_INSTANCES(, COOP_TARGET_SCALAR, COOP_TARGET_MODEL)
 }  // namespace coop

@@ -6,21 +6,10 @@
 // e.g. -Os: flash) while the rest of the image keeps -O2 (Eigen's 4x4
 // eigensolver of the agreement allocates at -Os).
 
-#include "coop/planner/group_optim.hpp"
-#include "coop/planner/local_optim.hpp"
-
-#define COOP_IMAGE_PLANNER_INSTANCES(PREFIX, SCALAR, MODEL)                                      \
-  PREFIX template Status localOptim<SCALAR, MODEL>(                                              \
-      const RobotSetup<SCALAR>&, const Params<SCALAR, MODEL>&, PlannerWorkspace<SCALAR, MODEL>&, \
-      const JointVector<SCALAR, MODEL>&, const Transform<SCALAR>&,                               \
-      const ObstacleSet<SCALAR, kMaxObstacles>&, LocalResult<SCALAR, MODEL>&);                   \
-  PREFIX template Status groupOptim<SCALAR, MODEL>(                                              \
-      const RobotSetup<SCALAR>&, const Params<SCALAR, MODEL>&, PlannerWorkspace<SCALAR, MODEL>&, \
-      const JointVector<SCALAR, MODEL>&, const Transform<SCALAR>&,                               \
-      const ObstacleSet<SCALAR, kMaxObstacles>&, GroupResult<SCALAR, MODEL>&);
+#include "coop/planner/instances.hpp"  // COOP_PLANNER_INSTANCES
 
 #if defined(COOP_IMAGE_SPLIT_PLANNER)
 namespace coop {
-COOP_IMAGE_PLANNER_INSTANCES(extern, COOP_TARGET_SCALAR, COOP_TARGET_MODEL)
+COOP_PLANNER_INSTANCES(extern, COOP_TARGET_SCALAR, COOP_TARGET_MODEL)
 }  // namespace coop
 #endif

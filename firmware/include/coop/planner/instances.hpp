@@ -14,10 +14,9 @@
 #include "coop/planner/group_optim.hpp"
 #include "coop/planner/local_optim.hpp"
 
-#if defined(COOP_PLANNER_PRECOMPILED)
-
 // Declares (extern) or defines the instantiations of localOptim and
-// groupOptim for one scalar and model.
+// groupOptim for one scalar and model (also the bare-metal images'
+// planner_instances.hpp).
 #define COOP_PLANNER_INSTANCES(PREFIX, SCALAR, MODEL)                                            \
   PREFIX template Status localOptim<SCALAR, MODEL>(                                              \
       const RobotSetup<SCALAR>&, const Params<SCALAR, MODEL>&, PlannerWorkspace<SCALAR, MODEL>&, \
@@ -27,6 +26,8 @@
       const RobotSetup<SCALAR>&, const Params<SCALAR, MODEL>&, PlannerWorkspace<SCALAR, MODEL>&, \
       const JointVector<SCALAR, MODEL>&, const Transform<SCALAR>&,                               \
       const ObstacleSet<SCALAR, kMaxObstacles>&, GroupResult<SCALAR, MODEL>&);
+
+#if defined(COOP_PLANNER_PRECOMPILED)
 
 // The solver internals that the tests call directly, in double: compiled
 // once here too (each takes a test file tens of seconds to instantiate).
