@@ -14,12 +14,9 @@ inline Params<double> smoothParams(double horizon) {
   return p;
 }
 
-/// The smooth law with the fast solver (its default iteration cap).
-inline Params<double> fastParams() {
-  Params<double> p = smoothParams(5.0);
-  p.solver = Solver::kFast;
-  return p;
-}
+/// The default preset: the smooth law with the fast solver (its default
+/// iteration cap).
+inline Params<double> fastParams() { return Params<double>{}; }
 
 /// The fast solver stopping once its residual (|b|, or the KKT residual of
 /// GroupOptim's Newton phase) is below kFastEarlyExit: how a user who wants

@@ -175,8 +175,8 @@ ScenarioComparison compare(const Scenario<double>& s, bool random) {
                              local ? "coop_paper_local" : "coop_paper_group", kind,
                              paperParams<double>(), s, ref));
     c.rows.push_back(coopRow("coop default (Params{}: smooth law, fast solver)",
-                             local ? "coop_fast_local" : "coop_fast_group", kind, Params<double>(),
-                             s, ref));
+                             local ? "coop_fast_local" : "coop_fast_group", kind, fastParams(), s,
+                             ref));
     c.rows.push_back(coopRow("coop default, early exit (residual < 1e-7)",
                              local ? "coop_fastexit_local" : "coop_fastexit_group", kind,
                              fastEarlyExitParams(), s, ref));

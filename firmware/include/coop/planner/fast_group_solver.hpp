@@ -55,7 +55,8 @@
 // where steps 1-3 would not go (restored onto the curve of a nearly stretched
 // arm, q jumps by up to 2.9 rad). So when the approach ends damped, the polish
 // starts from the approach's end instead (result.damped tells that the result
-// is damped). Steps 1-3 still run, on a copy of q whose result is dropped:
+// is damped). Steps 1-3 still run, and their result is dropped (q goes back
+// to the approach's end):
 // both paths do the same work, so the cycle costs the same near a singularity
 // as anywhere else. Measured on the 16 near-stretched starts of
 // test_fast_solver: all reach the 50 s Euler run's damped fixed point to
@@ -107,7 +108,7 @@ inline constexpr Scalar kFastGroupTrustRegion = Scalar(0.25);
 /// Measured: 3 reach the 50 s Euler run's damped fixed point to 8e-10 rad on
 /// the 16 near-stretched starts of test_fast_solver, 4 to 5e-14; 2 miss one by 2e-5.
 inline constexpr int kFastGroupPolishIterations = 4;
-/// The Euler step [s] the damped path takes where no Newton fraction reduces |qdot|.
+/// The Euler step [s] the polish takes where no Newton fraction reduces |qdot|.
 template <typename Scalar>
 inline constexpr Scalar kFastGroupFallbackDt = Scalar(0.05);
 /// Trial fractions of a polish step, decreasing.
