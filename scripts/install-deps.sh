@@ -46,7 +46,10 @@ if [ "$print_only" -eq 1 ]; then
   exit 0
 fi
 if [ "$any" -eq 0 ]; then
-  for f in "$here"/deps/*.txt; do groups+=("$(basename "$f" .txt)"); done
+  # presets.txt is the table of presets, not a package list.
+  for f in "$here"/deps/*.txt; do
+    [ "$(basename "$f")" = presets.txt ] || groups+=("$(basename "$f" .txt)")
+  done
 fi
 
 wanted=()
