@@ -43,12 +43,14 @@
 // (to rounding);
 // the result is the local minimum the Euler flow reaches from the same side.
 //  4. Polish: kFastGroupPolishIterations Newton steps on the fixed point of
-//     the loop itself, qdot(q) = 0 with qdot Alg. 2's coordinated step
-//     (damping included, the original parameters), the Jacobian by forward
-//     differences; each takes the longest of a fixed set of fractions that
-//     reduces |qdot|, or, where none does (a kink of the damping rule), one
+//     the loop itself, F(q, lambda) = 0 of groupResidual (where Alg. 2's
+//     coordinated step qdot vanishes: damping included, the original
+//     parameters), on F's exact Jacobian (groupResidualJacobian: the
+//     Hessian, the object Jacobian's derivative and that of the damping's
+//     sigma_min); each takes the longest of a fixed set of fractions that
+//     reduces |F|, or, where none does (a kink of the damping rule), one
 //     Euler step of the loop. From an undamped point on the curve it moves
-//     nothing measurable (qdot = 0 there already) unless the point came out
+//     nothing measurable (F = 0 there already) unless the point came out
 //     damped.
 // The damped path. Where the 6x6 inverse is damped (sigma_min(J_obj) <
 // damping_sigma) the loop stops off the curve, at x~ = mu^2 lambda / K_trp,
@@ -74,9 +76,8 @@
 // step at the result with the original parameters; on the damped path steps
 // = the polish iterations.
 
-#include <Eigen/LU>
-
 #include "coop/planner/fast_solver.hpp"
+#include "coop/planner/fixed_lu.hpp"
 #include "coop/planner/planner_step.hpp"
 
 namespace coop::detail {
@@ -104,9 +105,10 @@ constexpr Scalar fastGroupFraction(int k) {
 template <typename Scalar>
 inline constexpr Scalar kFastGroupTrustRegion = Scalar(0.25);
 
-/// Newton steps on the Euler loop's fixed point qdot(q) = 0, on either path.
-/// Measured: 3 reach the 50 s Euler run's damped fixed point to 8e-10 rad on
-/// the 16 near-stretched starts of test_fast_solver, 4 to 5e-14; 2 miss one by 2e-5.
+/// Newton steps on the Euler loop's fixed point F(q, lambda) = 0, on either
+/// path. Measured (exact Jacobian, 2026-12-18): 3 reach the 50 s Euler run's
+/// damped fixed point to 1.7e-9 rad on the 16 near-stretched starts of
+/// test_fast_solver, 4 to 5.8e-14; 2 miss one by 4.1e-5.
 inline constexpr int kFastGroupPolishIterations = 4;
 /// The Euler step [s] the polish takes where no Newton fraction reduces |qdot|.
 template <typename Scalar>
@@ -116,12 +118,6 @@ inline constexpr int kFastGroupPolishTrials = 3;
 template <typename Scalar>
 constexpr Scalar fastPolishFraction(int k) {
   return k == 0 ? Scalar(1) : k == 1 ? Scalar(0.5) : Scalar(0.25);
-}
-
-/// Forward-difference step of the polish's Jacobian of qdot [rad].
-template <typename Scalar>
-Scalar fastDifferenceStep() {
-  return std::sqrt(std::numeric_limits<Scalar>::epsilon());
 }
 
 /// chol := the Cholesky factor of J J^T + 16 eps tr(J J^T) I, J = J_obj (the
@@ -153,63 +149,165 @@ bool restoreConstraint(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar,
   return clamped;
 }
 
-/// Step 4 of the header comment: Newton steps on qdot(q) = 0, qdot the
-/// coordinated step of Alg. 2 (coordinatedStep, damping included) with the
-/// original parameters; ws must be prepared with them. Overwrites the
-/// workspace's kinematics and terms. Returns true when a clamp engaged.
+/// groupResidualJacobian's terms besides H: A := C(lambda) - A (A = H on
+/// entry) and B (see there). Out of line with COOP_PLANNER_NOINLINE: its
+/// locals are on the stack only while it runs.
+template <typename Scalar, typename Model>
+COOP_PLANNER_NOINLINE void groupResidualJacobianTerms(const Params<Scalar, Model>& params,
+                                                      const PlannerWorkspace<Scalar, Model>& ws,
+                                                      const Vec6<Scalar>& lambda, Scalar mu2,
+                                                      const Transform<Scalar>& b_T_obj_d,
+                                                      JointMatrix<Scalar, Model>& A,
+                                                      Jacobian<Scalar, Model>& B) {
+  constexpr int kDof = Model::kDof;
+  const Vec3<Scalar> p_obj = ws.b_T_obj.p;
+  const Vec6<Scalar> u = ws.sigma_vector;
+  JointMatrix<Scalar, Model> C;  // C(lambda), then C(u)
+  contractedJacobianDerivative(ws.kin, kDof, p_obj, Vec3<Scalar>(lambda.template head<3>()),
+                               Vec3<Scalar>(lambda.template tail<3>()), C);
+  A = C - A;
+  const Vec6<Scalar> x = poseError(b_T_obj_d, ws.b_T_obj);
+  const Mat3<Scalar> Jr_inv = rightJacobianInverseSO3(Vec3<Scalar>(x.template tail<3>()));
+  for (int c = 0; c < kDof; ++c) {  // a column at a time: no 6 x kDof temporary
+    Vec6<Scalar> dx;
+    dx.template head<3>() = ws.J_obj.col(c).template head<3>();
+    dx.template tail<3>().noalias() = Jr_inv * ws.J_obj.col(c).template tail<3>();
+    B.col(c).noalias() = -params.K_trp * dx;
+  }
+  contractedJacobianDerivative(ws.kin, kDof, p_obj, Vec3<Scalar>(u.template head<3>()),
+                               Vec3<Scalar>(u.template tail<3>()), C);
+  const JointVector<Scalar, Model> Jtu = ws.J_obj.transpose() * u;
+  const Scalar damped = mu2 > Scalar(0) ? Scalar(1) : Scalar(0);
+  const JointVector<Scalar, Model> g = (-Scalar(2) * damped) * (C.transpose() * Jtu);
+  B.noalias() -= lambda * g.transpose();
+}
+
+/// The blocks of the exact Jacobian of groupResidual's F with respect to
+/// (q, lambda) that depend on q, at the point groupResidual last evaluated
+/// (ws: its kinematics, J_obj and sigma_min's vector; mu2 its damping):
+///   dF/d(q, lambda) = [ A  J^T    ],  A = d(Theta + J^T lambda)/dq = C(lambda) - H,
+///                     [ B  -mu^2 I ]  B = K_trp dx~/dq - lambda g^T,
+/// dx~/dq = -[J_v; Jr^-1(phi) J_w], H = -dTheta/dq (potential_hessian.hpp,
+/// with the gain-weighted `pe`), C(y) = d(J^T y)/dq (jacobian_derivative.hpp),
+/// g = dmu^2/dq = -d sigma_min^2/dq = -2 C(u)^T J^T u where damped (u the unit
+/// vector of lambda_min(J J^T)), 0 where not; evaluated either way (fixed
+/// work). H is computed here, the rest in groupResidualJacobianTerms: the two
+/// call chains under the polish are then on the stack one after the other
+/// (the M7 image's high-water mark is under the polish).
+template <typename Scalar, typename Model>
+void groupResidualJacobian(const Params<Scalar, Model>& pe, const Params<Scalar, Model>& params,
+                           PlannerWorkspace<Scalar, Model>& ws,
+                           const JointVector<Scalar, Model>& q, const Vec6<Scalar>& lambda,
+                           Scalar mu2, const Transform<Scalar>& b_T_obj_d,
+                           JointMatrix<Scalar, Model>& A, Jacobian<Scalar, Model>& B) {
+  groupHessian(pe, ws, q, A);
+  groupResidualJacobianTerms(params, ws, lambda, mu2, b_T_obj_d, A, B);
+}
+
+/// The Newton step (dq, dlambda) = -[A J^T; B -mu^2 I]^-1 F of the polish,
+/// without forming the (kDof + 6)-square matrix (1.3 KiB of stack on the
+/// M7): with N = J J^T + mu^2 I (SPD where J has full rank or mu^2 > 0),
+/// eliminating the multiplier rows gives the kDof-square Schur complement
+///   S = A + J^T N^-1 (B - J A),  S dq = -F1 - J^T N^-1 (F2 - J F1),
+///   dlambda = N^-1 ((B - J A) dq + F2 - J F1),
+/// and det [A J^T; B -mu^2 I] = +-det N det S, so S is singular exactly where
+/// the full matrix is. A is overwritten.
+template <typename Scalar, typename Model>
+COOP_PLANNER_NOINLINE Eigen::Matrix<Scalar, Model::kDof + 6, 1> kktNewtonStep(
+    JointMatrix<Scalar, Model>& A, const Jacobian<Scalar, Model>& B,
+    const Jacobian<Scalar, Model>& J, Scalar mu2,
+    const Eigen::Matrix<Scalar, Model::kDof + 6, 1>& F) {
+  constexpr int kDof = Model::kDof;
+  using Joints = JointVector<Scalar, Model>;
+  Mat6<Scalar> N;  // only its lower triangle is written and read
+  setGramLower<Scalar, kDof, 6>(J.transpose(), N);
+  N.diagonal().array() += mu2 + Scalar(16) * std::numeric_limits<Scalar>::epsilon() * N.trace();
+  FixedCholesky<Scalar, 6> chol;
+  chol.compute(N);
+  const Joints F1 = F.template head<kDof>();
+  const Vec6<Scalar> y = chol.solve(Vec6<Scalar>(F.template tail<6>() - J * F1));
+  Jacobian<Scalar, Model> X = B;  // B - J A, then N^-1 (B - J A)
+  X.noalias() -= J * A;
+  for (int c = 0; c < kDof; ++c) X.col(c) = chol.solve(Vec6<Scalar>(X.col(c)));
+  A.noalias() += J.transpose() * X;
+  const Joints dq = luSolveInPlace<Scalar, kDof>(A, Joints(-F1 - J.transpose() * y));
+  Eigen::Matrix<Scalar, kDof + 6, 1> delta;
+  delta.template head<kDof>() = dq;
+  delta.template tail<6>() = X * dq + y;
+  return delta;
+}
+
+/// The polish's Newton step at (q, lambda), where groupResidual left F and
+/// mu2. Out of line with COOP_PLANNER_NOINLINE: A and B are on the stack only
+/// while it runs, not under the polish's coordinated steps (the M7 image's
+/// high-water mark).
+template <typename Scalar, typename Model>
+COOP_PLANNER_NOINLINE Eigen::Matrix<Scalar, Model::kDof + 6, 1> polishNewtonStep(
+    const Params<Scalar, Model>& pe, const Params<Scalar, Model>& params,
+    PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q,
+    const Vec6<Scalar>& lambda, Scalar mu2, const Transform<Scalar>& b_T_obj_d,
+    const Eigen::Matrix<Scalar, Model::kDof + 6, 1>& F) {
+  JointMatrix<Scalar, Model> A;
+  Jacobian<Scalar, Model> B;
+  groupResidualJacobian(pe, params, ws, q, lambda, mu2, b_T_obj_d, A, B);
+  return kktNewtonStep<Scalar, Model>(A, B, ws.J_obj, mu2, F);
+}
+
+/// Step 4 of the header comment: Newton steps on the loop's fixed point,
+/// F(q, lambda) = 0 of groupResidual (damping included, the original
+/// parameters `params`; `pe` the gain-weighted ones for the Hessian), with
+/// F's exact Jacobian (groupResidualJacobian, kktNewtonStep). lambda starts
+/// as Eq. (14)'s multiplier at q. ws must be prepared with params. Overwrites
+/// the workspace's kinematics and terms. Returns true when a clamp engaged.
 template <typename Scalar, typename Model>
 COOP_PLANNER_NOINLINE bool polishFixedPoint(const RobotSetup<Scalar>& robot,
+                                            const Params<Scalar, Model>& pe,
                                             const Params<Scalar, Model>& params,
                                             PlannerWorkspace<Scalar, Model>& ws,
                                             const Transform<Scalar>& b_T_obj_d, int iterations,
                                             JointVector<Scalar, Model>& q) {
   constexpr int kDof = Model::kDof;
   using Joints = JointVector<Scalar, Model>;
-  using MatJ = Eigen::Matrix<Scalar, kDof, kDof>;
-  const Scalar h = fastDifferenceStep<Scalar>();
+  using Residual = Eigen::Matrix<Scalar, kDof + 6, 1>;
   int scratch = 0;
-  (void)coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch);
-  Joints v = ws.qdot;
+  Vec6<Scalar> lambda = coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch).lambda;
   bool clamped = false;
   for (int it = 0; it < iterations; ++it) {
-    MatJ dv;
-    for (int i = 0; i < kDof; ++i) {
-      // Forward differences, away from the upper limit.
-      const Scalar step = h * std::max(Scalar(1), std::abs(q(i)));
-      const Scalar di = q(i) + step <= ws.q_hi(i) ? step : -step;
-      Joints qi = q;
-      qi(i) += di;
-      (void)coordinatedStep(robot, params, ws, qi, b_T_obj_d, true, scratch);
-      dv.col(i) = (ws.qdot - v) / di;
-    }
-    const Joints delta = -dv.partialPivLu().solve(v);
+    Residual F;
+    const Scalar mu2 = groupResidual(robot, params, params, ws, q, lambda, b_T_obj_d, scratch, F);
+    const Residual delta = polishNewtonStep(pe, params, ws, q, lambda, mu2, b_T_obj_d, F);
+    const Scalar merit = F.norm();
     Joints next_q = q;
-    Joints next_v = v;
+    Vec6<Scalar> next_lambda = lambda;
     bool next_clamped = false;
     bool taken = false;
     for (int k = 0; k < kFastGroupPolishTrials; ++k) {
       const Scalar alpha = fastPolishFraction<Scalar>(k);
-      const Joints free = q + alpha * delta;
+      const Joints free = q + alpha * delta.template head<kDof>();
       const Joints trial = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
-      (void)coordinatedStep(robot, params, ws, trial, b_T_obj_d, true, scratch);
-      const bool ok =
-          !taken && delta.allFinite() && ws.qdot.allFinite() && ws.qdot.norm() < v.norm();
+      const Vec6<Scalar> trial_lambda = lambda + alpha * delta.template tail<6>();
+      Residual Ft;
+      (void)groupResidual(robot, params, params, ws, trial, trial_lambda, b_T_obj_d, scratch, Ft);
+      const bool ok = !taken && delta.allFinite() && Ft.allFinite() && Ft.norm() < merit;
       next_q = ok ? trial : next_q;
-      next_v = ok ? Joints(ws.qdot) : next_v;
+      next_lambda = ok ? trial_lambda : next_lambda;
       next_clamped = ok ? (trial - free).cwiseAbs().maxCoeff() > Scalar(0) : next_clamped;
       taken = taken || ok;
     }
-    // Where no fraction reduced |qdot| (a kink of the damping or a limit
-    // ramp): one Euler step of the loop itself, which always heads for its
-    // fixed point. Evaluated either way, so that every iteration costs the same.
-    const Joints free = q + kFastGroupFallbackDt<Scalar> * v;
+    // Where no fraction reduced |F| (a kink of the damping or a limit ramp):
+    // one Euler step of the loop itself, which always heads for its fixed
+    // point, with Eq. (14)'s multiplier there. Evaluated either way, so that
+    // every iteration costs the same.
+    (void)coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch);
+    const Joints free = q + kFastGroupFallbackDt<Scalar> * ws.qdot;
     const Joints euler = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
-    (void)coordinatedStep(robot, params, ws, euler, b_T_obj_d, true, scratch);
+    const Vec6<Scalar> euler_lambda =
+        coordinatedStep(robot, params, ws, euler, b_T_obj_d, true, scratch).lambda;
     next_q = taken ? next_q : euler;
-    next_v = taken ? next_v : Joints(ws.qdot);
+    next_lambda = taken ? next_lambda : euler_lambda;
     next_clamped = taken ? next_clamped : (euler - free).cwiseAbs().maxCoeff() > Scalar(0);
     q = next_q;
-    v = next_v;
+    lambda = next_lambda;
     clamped = clamped || next_clamped;
   }
   return clamped;
@@ -407,7 +505,7 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   const bool skip = params.early_exit_qdot > Scalar(0) && !damped_path && mu2 == Scalar(0);
   if (!skip) {
     result.clamped =
-        polishFixedPoint(robot, params, ws, b_T_obj_d, kFastGroupPolishIterations, q) ||
+        polishFixedPoint(robot, pe, params, ws, b_T_obj_d, kFastGroupPolishIterations, q) ||
         result.clamped;
     mu2 = coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch_switches).mu2;
   }

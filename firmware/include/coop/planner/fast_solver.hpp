@@ -190,8 +190,6 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   for (; it < params.fast_iterations; ++it) {
     (void)localSystem(robot, pe, ws, q, b_T_goal, result.convergence.switches);
     const Joints b0 = ws.b;
-    MatJ A_e = ws.A;
-    A_e.template triangularView<Eigen::StrictlyUpper>() = A_e.transpose();
     const Scalar residual = b0.norm();
     result.convergence.steps += residual > fastTolerance<Scalar>() ? 1 : 0;
 
@@ -210,7 +208,9 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     if (params.early_exit_qdot > Scalar(0) && residual < params.early_exit_qdot && !modified) {
       break;
     }
-    ws.chol.compute(A_e);
+    // A_e = ws.A (the gain-weighted system's; the Hessian leaves it alone):
+    // its lower triangle is what the factorisation reads.
+    ws.chol.compute(ws.A);
     const Joints d_gauss = ws.chol.solve(b0);
 
     // The step (Newton; Gauss-Newton in the iteration after one that took

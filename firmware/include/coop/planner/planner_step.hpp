@@ -58,6 +58,7 @@ template <typename Scalar>
 struct CoordinatedStepInfo {
   Scalar mu2 = Scalar(0);     ///< the damping of the 6x6 inverse (0: exact)
   bool limit_active = false;  ///< a joint-limit weight was non-zero
+  Vec6<Scalar> lambda = Vec6<Scalar>::Zero();  ///< the multiplier of Eq. (14)
 };
 
 /// One step of Alg. 2's loop at q: ws.qdot = Gamma^-1 (Theta + J^T lambda)
@@ -86,7 +87,8 @@ CoordinatedStepInfo<Scalar> coordinatedStep(const RobotSetup<Scalar>& robot,
   info.mu2 = objectDamping(params, ws, cold);
   M.diagonal().array() += info.mu2;
   ws.chol6.compute(M);
-  ws.qdot = z + ws.Y * ws.chol6.solve(r);
+  info.lambda = ws.chol6.solve(r);
+  ws.qdot = z + ws.Y * info.lambda;
   ws.chol.backSubstitute(ws.qdot);
   return info;
 }

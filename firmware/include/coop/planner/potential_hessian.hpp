@@ -22,13 +22,6 @@
 
 namespace coop::detail {
 
-/// ds/dr of the smooth weight s(r) = h((r_obs - r) / band) (0 where s is flat).
-template <typename Scalar>
-Scalar smoothWeightSlope(Scalar r, Scalar r_obs, Scalar band) {
-  const Scalar c = std::min(std::max((r_obs - r) / band, Scalar(0)), Scalar(1));
-  return -Scalar(6) * c * (Scalar(1) - c) / band;
-}
-
 /// g(u) = d(u h(u))/du for the limit term, h clamped: 0 below 0, 1 above 1.
 template <typename Scalar>
 Scalar limitCurvature(Scalar u) {
@@ -38,23 +31,45 @@ Scalar limitCurvature(Scalar u) {
 
 /// H -= the obstacle terms' part for the POI at x (base frame), moved by
 /// joints 1..last_joint with linear Jacobian Jv. ws.kin at the iterate.
+/// One pass over the slots with nine running sums (M is symmetric: six),
+/// no per-slot arrays: this function sits under the polish's frames, at the
+/// M7 image's stack high-water mark.
 template <typename Scalar, typename Model>
 void addObstacleHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
                         const Vec3<Scalar>& x, int last_joint,
                         const LinearJacobian<Scalar, Model>& Jv, JointMatrix<Scalar, Model>& H) {
-  Mat3<Scalar> M = Mat3<Scalar>::Zero();
-  Vec3<Scalar> D = Vec3<Scalar>::Zero();
+  const Scalar band = p.obstacle_band;
+  // M = sum s (I - u u^T) + w d d^T (w = s'(r) / r), D = sum s d.
+  Scalar mxx = Scalar(0), myy = Scalar(0), mzz = Scalar(0);
+  Scalar mxy = Scalar(0), mxz = Scalar(0), myz = Scalar(0);
+  Scalar sdx = Scalar(0), sdy = Scalar(0), sdz = Scalar(0);
   for (int n = 0; n < PlannerWorkspace<Scalar, Model>::kSlots; ++n) {
-    const Vec3<Scalar> u(ws.ux(n), ws.uy(n), ws.uz(n));
-    const Vec3<Scalar> rel = x - Vec3<Scalar>(ws.ox(n), ws.oy(n), ws.oz(n));
-    const Vec3<Scalar> d = rel - rel.dot(u) * u;
-    const Scalar r = d.norm();
-    const Scalar s = ws.in_use(n) * smoothstep((p.r_obs - r) / p.obstacle_band);
-    const Scalar slope = ws.in_use(n) * smoothWeightSlope(r, p.r_obs, p.obstacle_band);
-    D += s * d;
-    M += s * (Mat3<Scalar>::Identity() - u * u.transpose());
-    M += (slope / std::max(r, std::numeric_limits<Scalar>::min())) * (d * d.transpose());
+    const Scalar ux = ws.ux(n), uy = ws.uy(n), uz = ws.uz(n);
+    const Scalar rx = x.x() - ws.ox(n);
+    const Scalar ry = x.y() - ws.oy(n);
+    const Scalar rz = x.z() - ws.oz(n);
+    const Scalar along = rx * ux + ry * uy + rz * uz;
+    const Scalar dx = rx - along * ux;
+    const Scalar dy = ry - along * uy;
+    const Scalar dz = rz - along * uz;
+    const Scalar r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const Scalar c = std::min(std::max((p.r_obs - r) / band, Scalar(0)), Scalar(1));
+    const Scalar s = ws.in_use(n) * (c * c * (Scalar(3) - Scalar(2) * c));
+    const Scalar w = ws.in_use(n) * (-Scalar(6) * c * (Scalar(1) - c) / band) /
+                     std::max(r, std::numeric_limits<Scalar>::min());
+    mxx += s * (Scalar(1) - ux * ux) + w * dx * dx;
+    myy += s * (Scalar(1) - uy * uy) + w * dy * dy;
+    mzz += s * (Scalar(1) - uz * uz) + w * dz * dz;
+    mxy += w * dx * dy - s * ux * uy;
+    mxz += w * dx * dz - s * ux * uz;
+    myz += w * dy * dz - s * uy * uz;
+    sdx += s * dx;
+    sdy += s * dy;
+    sdz += s * dz;
   }
+  Mat3<Scalar> M;
+  M << mxx, mxy, mxz, mxy, myy, myz, mxz, myz, mzz;
+  const Vec3<Scalar> D(sdx, sdy, sdz);
   const Mat3<Scalar> G = p.W_obs * p.K_obs;
   JointMatrix<Scalar, Model> C;
   contractedLinearJacobianDerivative(ws.kin, last_joint, x, Vec3<Scalar>(G * D), C);

@@ -65,14 +65,15 @@ bool fastSolverApplies(const Params<Scalar, Model>& p) {
   C1_expected.template topLeftCorner<3, 3>() = C1.template topLeftCorner<3, 3>();
   C1_expected.template bottomRightCorner<3, 3>() =
       (C1.template bottomRightCorner<3, 3>().trace() / Scalar(3)) * Mat3<Scalar>::Identity();
-  if (!close(C1, C1_expected) || !close(C1, Mat6<Scalar>(C1.transpose()))) return false;
+  // Transposes as expressions, not copies: on the M7 every 6x6 or 7x7
+  // temporary here is a stack slot of its own under localOptim's frame.
+  if (!close(C1, C1_expected) || !close(C1, C1.transpose())) return false;
   if (!isSymmetricPositiveDefinite(C1)) return false;
   const Mat3<Scalar> Co = p.W_obs * p.K_obs;
   if (!close(Co, Mat3<Scalar>((Co.trace() / Scalar(3)) * Mat3<Scalar>::Identity()))) return false;
   if (!(Co.trace() > Scalar(0))) return false;
   const Eigen::Matrix<Scalar, Model::kDof, Model::kDof> C3 = p.W3 * p.K_mpb;
-  using MatJ = Eigen::Matrix<Scalar, Model::kDof, Model::kDof>;
-  return close(C3, MatJ(C3.transpose())) && isSymmetricPositiveDefinite(C3);
+  return close(C3, C3.transpose()) && isSymmetricPositiveDefinite(C3);
 }
 
 template <typename Scalar, typename Model>
