@@ -7,8 +7,12 @@ target_link_libraries(coop_firmware INTERFACE coop::kinematics)
 # The planner compiled once (coop/planner/instances.hpp): what host tools, the
 # Linux node and most tests link. Bare-metal images compile it with their own flags.
 if(NOT COOP_BARE_METAL)
-  add_library(coop_planner STATIC src/planner_double.cpp src/planner_float.cpp
-                                  src/planner_iiwa14_double.cpp)
+  # One file per entry point, scalar and model: each compiles in under 30 s.
+  add_library(
+    coop_planner STATIC
+    src/local_optim_double.cpp src/group_optim_double.cpp src/local_optim_float.cpp
+    src/group_optim_float.cpp src/local_optim_iiwa14_double.cpp
+    src/group_optim_iiwa14_double.cpp src/pose_mean.cpp)
   add_library(coop::planner ALIAS coop_planner)
   target_link_libraries(coop_planner PUBLIC coop::firmware PRIVATE coop::settings)
   target_compile_definitions(coop_planner PUBLIC COOP_PLANNER_PRECOMPILED=1)

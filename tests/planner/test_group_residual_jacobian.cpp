@@ -33,8 +33,7 @@ Params<double> smoothFast() {
 
 Residual residualAt(const RobotSetup<double>& robot, const Params<double>& p,
                     PlannerWorkspace<double>& ws, const JointVector<double>& q,
-                    const Vec6<double>& lambda, const Transform<double>& b_T_obj_d,
-                    double& mu2) {
+                    const Vec6<double>& lambda, const Transform<double>& b_T_obj_d, double& mu2) {
   Residual F;
   int switches = 0;
   mu2 = detail::groupResidual(robot, p, p, ws, q, lambda, b_T_obj_d, switches, F);
@@ -109,7 +108,8 @@ TEST(GroupResidualJacobian, MatchesCentralDifferencesWithObstaclesInTheBand) {
       dir.normalize();
       const Vec3<double> at = robot.w_T_b.act(poiPosition(kin, robot.ee_T_obj, poi)) +
                               (p.r_obs - 0.4 * p.obstacle_band) * dir;
-      const Vec3<double> along = dir.cross(Vec3<double>(normal(rng), normal(rng), 1.0)).normalized();
+      const Vec3<double> along =
+          dir.cross(Vec3<double>(normal(rng), normal(rng), 1.0)).normalized();
       ASSERT_EQ(obstacles.push(n % 2 == 0 ? Obstacle<double>::point(at)
                                           : Obstacle<double>::line(at, along)),
                 Status::kOk);

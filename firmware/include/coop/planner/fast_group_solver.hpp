@@ -196,10 +196,10 @@ COOP_PLANNER_NOINLINE void groupResidualJacobianTerms(const Params<Scalar, Model
 /// (the M7 image's high-water mark is under the polish).
 template <typename Scalar, typename Model>
 void groupResidualJacobian(const Params<Scalar, Model>& pe, const Params<Scalar, Model>& params,
-                           PlannerWorkspace<Scalar, Model>& ws,
-                           const JointVector<Scalar, Model>& q, const Vec6<Scalar>& lambda,
-                           Scalar mu2, const Transform<Scalar>& b_T_obj_d,
-                           JointMatrix<Scalar, Model>& A, Jacobian<Scalar, Model>& B) {
+                           PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q,
+                           const Vec6<Scalar>& lambda, Scalar mu2,
+                           const Transform<Scalar>& b_T_obj_d, JointMatrix<Scalar, Model>& A,
+                           Jacobian<Scalar, Model>& B) {
   groupHessian(pe, ws, q, A);
   groupResidualJacobianTerms(params, ws, lambda, mu2, b_T_obj_d, A, B);
 }

@@ -16,31 +16,38 @@
 
 // Declares (extern) or defines the instantiations of localOptim and
 // groupOptim for one scalar and model (also the bare-metal images'
-// planner_instances.hpp).
-#define COOP_PLANNER_INSTANCES(PREFIX, SCALAR, MODEL)                                            \
+// planner_instances.hpp). The library defines each half in a file of its
+// own (firmware/src/): one translation unit per entry point keeps each
+// under 30 s of GCC, and the two halves compile in parallel.
+#define COOP_LOCAL_OPTIM_INSTANCES(PREFIX, SCALAR, MODEL)                                        \
   PREFIX template Status localOptim<SCALAR, MODEL>(                                              \
       const RobotSetup<SCALAR>&, const Params<SCALAR, MODEL>&, PlannerWorkspace<SCALAR, MODEL>&, \
       const JointVector<SCALAR, MODEL>&, const Transform<SCALAR>&,                               \
-      const ObstacleSet<SCALAR, kMaxObstacles>&, LocalResult<SCALAR, MODEL>&);                   \
+      const ObstacleSet<SCALAR, kMaxObstacles>&, LocalResult<SCALAR, MODEL>&);
+#define COOP_GROUP_OPTIM_INSTANCES(PREFIX, SCALAR, MODEL)                                        \
   PREFIX template Status groupOptim<SCALAR, MODEL>(                                              \
       const RobotSetup<SCALAR>&, const Params<SCALAR, MODEL>&, PlannerWorkspace<SCALAR, MODEL>&, \
       const JointVector<SCALAR, MODEL>&, const Transform<SCALAR>&,                               \
       const ObstacleSet<SCALAR, kMaxObstacles>&, GroupResult<SCALAR, MODEL>&);
+#define COOP_PLANNER_INSTANCES(PREFIX, SCALAR, MODEL) \
+  COOP_LOCAL_OPTIM_INSTANCES(PREFIX, SCALAR, MODEL)   \
+  COOP_GROUP_OPTIM_INSTANCES(PREFIX, SCALAR, MODEL)
 
 #if defined(COOP_PLANNER_PRECOMPILED)
 
 // The solver internals that the tests call directly, in double: compiled
 // once here too (each takes a test file tens of seconds to instantiate).
-#define COOP_PLANNER_DETAIL_INSTANCES(PREFIX, SCALAR, MODEL)                                      \
-  PREFIX template void prepare<SCALAR, MODEL>(                                                    \
-      const Params<SCALAR, MODEL>&, const RobotSetup<SCALAR>&,                                    \
-      const ObstacleSet<SCALAR, kMaxObstacles>&, PlannerWorkspace<SCALAR, MODEL>&);               \
-  PREFIX template bool localSystem<SCALAR, MODEL>(                                                \
-      const RobotSetup<SCALAR>&, const Params<SCALAR, MODEL>&, PlannerWorkspace<SCALAR, MODEL>&,  \
-      const JointVector<SCALAR, MODEL>&, const Transform<SCALAR>&, int&);                         \
-  PREFIX template SCALAR potential<SCALAR, MODEL>(                                                \
-      const RobotSetup<SCALAR>&, const Params<SCALAR, MODEL>&, PlannerWorkspace<SCALAR, MODEL>&,  \
-      const JointVector<SCALAR, MODEL>&, const Transform<SCALAR>&, int, bool);                    \
+#define COOP_LOCAL_DETAIL_INSTANCES(PREFIX, SCALAR, MODEL)                                       \
+  PREFIX template void prepare<SCALAR, MODEL>(                                                   \
+      const Params<SCALAR, MODEL>&, const RobotSetup<SCALAR>&,                                   \
+      const ObstacleSet<SCALAR, kMaxObstacles>&, PlannerWorkspace<SCALAR, MODEL>&);              \
+  PREFIX template bool localSystem<SCALAR, MODEL>(                                               \
+      const RobotSetup<SCALAR>&, const Params<SCALAR, MODEL>&, PlannerWorkspace<SCALAR, MODEL>&, \
+      const JointVector<SCALAR, MODEL>&, const Transform<SCALAR>&, int&);                        \
+  PREFIX template SCALAR potential<SCALAR, MODEL>(                                               \
+      const RobotSetup<SCALAR>&, const Params<SCALAR, MODEL>&, PlannerWorkspace<SCALAR, MODEL>&, \
+      const JointVector<SCALAR, MODEL>&, const Transform<SCALAR>&, int, bool);
+#define COOP_GROUP_DETAIL_INSTANCES(PREFIX, SCALAR, MODEL)                                        \
   PREFIX template bool restoreConstraint<SCALAR, MODEL>(                                          \
       const RobotSetup<SCALAR>&, PlannerWorkspace<SCALAR, MODEL>&, const Transform<SCALAR>&, int, \
       JointVector<SCALAR, MODEL>&);                                                               \
@@ -67,7 +74,8 @@ COOP_PLANNER_INSTANCES(extern, double, PandaModel)
 COOP_PLANNER_INSTANCES(extern, float, PandaModel)
 COOP_PLANNER_INSTANCES(extern, double, Iiwa14Model)
 namespace detail {
-COOP_PLANNER_DETAIL_INSTANCES(extern, double, PandaModel)
+COOP_LOCAL_DETAIL_INSTANCES(extern, double, PandaModel)
+COOP_GROUP_DETAIL_INSTANCES(extern, double, PandaModel)
 }  // namespace detail
 }  // namespace coop
 

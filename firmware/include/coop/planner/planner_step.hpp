@@ -56,8 +56,8 @@ Scalar objectDamping(const Params<Scalar, Model>& params, PlannerWorkspace<Scala
 /// What one coordinated step reports besides ws.qdot.
 template <typename Scalar>
 struct CoordinatedStepInfo {
-  Scalar mu2 = Scalar(0);     ///< the damping of the 6x6 inverse (0: exact)
-  bool limit_active = false;  ///< a joint-limit weight was non-zero
+  Scalar mu2 = Scalar(0);                      ///< the damping of the 6x6 inverse (0: exact)
+  bool limit_active = false;                   ///< a joint-limit weight was non-zero
   Vec6<Scalar> lambda = Vec6<Scalar>::Zero();  ///< the multiplier of Eq. (14)
 };
 

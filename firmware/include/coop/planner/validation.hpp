@@ -6,8 +6,6 @@
 #include <cmath>
 #include <type_traits>
 
-#include <Eigen/Cholesky>
-
 #include "coop/kinematics/status.hpp"
 #include "coop/planner/obstacles.hpp"
 #include "coop/planner/params.hpp"
@@ -34,16 +32,29 @@ Status validateTransform(const Transform<Scalar>& T) {
   return isRotation(T.R) ? Status::kOk : Status::kInvalidArgument;
 }
 
-/// Symmetric (to rounding) and positive definite.
+/// Symmetric (to rounding) and positive definite: the Cholesky factor of the
+/// lower triangle exists, with pivots no more than 1e6 apart. A loop of its
+/// own rather than Eigen::LLT, whose blocked algorithm is a large template
+/// instantiation per size (3, 6, 7) in every planner instance file.
 template <typename Scalar, int N>
 bool isSymmetricPositiveDefinite(const Eigen::Matrix<Scalar, N, N>& W) {
   if (!W.allFinite()) return false;
   const Scalar scale = W.cwiseAbs().maxCoeff();
   if ((W - W.transpose()).cwiseAbs().maxCoeff() > Scalar(1e-6) * scale) return false;
-  Eigen::LLT<Eigen::Matrix<Scalar, N, N>> llt(W);
-  if (llt.info() != Eigen::Success) return false;
+  Eigen::Matrix<Scalar, N, N> L = Eigen::Matrix<Scalar, N, N>::Zero();
+  for (int j = 0; j < N; ++j) {
+    Scalar pivot = W(j, j);
+    for (int k = 0; k < j; ++k) pivot -= L(j, k) * L(j, k);
+    if (!(pivot > Scalar(0))) return false;
+    L(j, j) = std::sqrt(pivot);
+    for (int i = j + 1; i < N; ++i) {
+      Scalar v = W(i, j);
+      for (int k = 0; k < j; ++k) v -= L(i, k) * L(j, k);
+      L(i, j) = v / L(j, j);
+    }
+  }
   // Reject weights that are PD only by a rounding error.
-  const Eigen::Matrix<Scalar, N, 1> d = llt.matrixLLT().diagonal();
+  const Eigen::Matrix<Scalar, N, 1> d = L.diagonal();
   return d.minCoeff() > Scalar(0) && d.maxCoeff() / d.minCoeff() < Scalar(1e6);
 }
 

@@ -1,0 +1,6 @@
+// groupOptim for the Panda in float (see coop/planner/instances.hpp).
+#include "coop/planner/instances.hpp"
+
+namespace coop {
+COOP_GROUP_OPTIM_INSTANCES(, float, PandaModel)
+}  // namespace coop

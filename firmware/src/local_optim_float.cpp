@@ -1,0 +1,6 @@
+// localOptim for the Panda in float (see coop/planner/instances.hpp).
+#include "coop/planner/instances.hpp"
+
+namespace coop {
+COOP_LOCAL_OPTIM_INSTANCES(, float, PandaModel)
+}  // namespace coop

@@ -1,0 +1,6 @@
+// localOptim for the iiwa 14 in double (see coop/planner/instances.hpp).
+#include "coop/planner/instances.hpp"
+
+namespace coop {
+COOP_LOCAL_OPTIM_INSTANCES(, double, Iiwa14Model)
+}  // namespace coop
