@@ -3,4 +3,7 @@
 
 namespace coop {
 COOP_LOCAL_OPTIM_INSTANCES(, float, PandaModel)
+namespace detail {
+COOP_LOCAL_DETAIL_INSTANCES(, float, PandaModel)
+}  // namespace detail
 }  // namespace coop

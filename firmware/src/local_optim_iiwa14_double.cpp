@@ -3,4 +3,7 @@
 
 namespace coop {
 COOP_LOCAL_OPTIM_INSTANCES(, double, Iiwa14Model)
+namespace detail {
+COOP_LOCAL_DETAIL_INSTANCES(, double, Iiwa14Model)
+}  // namespace detail
 }  // namespace coop

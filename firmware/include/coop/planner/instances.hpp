@@ -76,6 +76,10 @@ COOP_PLANNER_INSTANCES(extern, double, Iiwa14Model)
 namespace detail {
 COOP_LOCAL_DETAIL_INSTANCES(extern, double, PandaModel)
 COOP_GROUP_DETAIL_INSTANCES(extern, double, PandaModel)
+// prepare and potential, which GroupOptim calls too, compiled once with
+// localOptim for every scalar and model (not again in the groupOptim file).
+COOP_LOCAL_DETAIL_INSTANCES(extern, float, PandaModel)
+COOP_LOCAL_DETAIL_INSTANCES(extern, double, Iiwa14Model)
 }  // namespace detail
 }  // namespace coop
 
