@@ -120,13 +120,15 @@ constexpr Scalar fastPolishFraction(int k) {
   return k == 0 ? Scalar(1) : k == 1 ? Scalar(0.5) : Scalar(0.25);
 }
 
-/// chol := the Cholesky factor of J J^T + 16 eps tr(J J^T) I, J = J_obj (the
-/// shift keeps it positive definite where J is exactly singular).
+/// chol := the Cholesky factor of J J^T + (mu2 + 16 eps tr(J J^T)) I, J = J_obj
+/// (the shift keeps it positive definite where J is exactly singular; mu2 the
+/// damping, for the polish's Newton step).
 template <typename Scalar, int kDof>
-void factorObjectGram(const Eigen::Matrix<Scalar, 6, kDof>& J, FixedCholesky<Scalar, 6>& chol) {
+void factorObjectGram(const Eigen::Matrix<Scalar, 6, kDof>& J, FixedCholesky<Scalar, 6>& chol,
+                      Scalar mu2 = Scalar(0)) {
   Mat6<Scalar> G;  // only its lower triangle is written and read
   setGramLower<Scalar, kDof, 6>(J.transpose(), G);
-  G.diagonal().array() += Scalar(16) * std::numeric_limits<Scalar>::epsilon() * G.trace();
+  G.diagonal().array() += mu2 + Scalar(16) * std::numeric_limits<Scalar>::epsilon() * G.trace();
   chol.compute(G);
 }
 
@@ -219,11 +221,8 @@ COOP_PLANNER_NOINLINE Eigen::Matrix<Scalar, Model::kDof + 6, 1> kktNewtonStep(
     const Eigen::Matrix<Scalar, Model::kDof + 6, 1>& F) {
   constexpr int kDof = Model::kDof;
   using Joints = JointVector<Scalar, Model>;
-  Mat6<Scalar> N;  // only its lower triangle is written and read
-  setGramLower<Scalar, kDof, 6>(J.transpose(), N);
-  N.diagonal().array() += mu2 + Scalar(16) * std::numeric_limits<Scalar>::epsilon() * N.trace();
-  FixedCholesky<Scalar, 6> chol;
-  chol.compute(N);
+  FixedCholesky<Scalar, 6> chol;  // of N
+  factorObjectGram(J, chol, mu2);
   const Joints F1 = F.template head<kDof>();
   const Vec6<Scalar> y = chol.solve(Vec6<Scalar>(F.template tail<6>() - J * F1));
   Jacobian<Scalar, Model> X = B;  // B - J A, then N^-1 (B - J A)
@@ -259,6 +258,9 @@ COOP_PLANNER_NOINLINE Eigen::Matrix<Scalar, Model::kDof + 6, 1> polishNewtonStep
 /// F's exact Jacobian (groupResidualJacobian, kktNewtonStep). lambda starts
 /// as Eq. (14)'s multiplier at q. ws must be prepared with params. Overwrites
 /// the workspace's kinematics and terms. Returns true when a clamp engaged.
+/// Each iterate's coordinated step serves three uses: F (its Theta, J_obj,
+/// x~ and mu^2 are groupResidual's), the Jacobian (its kinematics and
+/// sigma_min's vector) and the Euler fallback (its qdot).
 template <typename Scalar, typename Model>
 COOP_PLANNER_NOINLINE bool polishFixedPoint(const RobotSetup<Scalar>& robot,
                                             const Params<Scalar, Model>& pe,
@@ -270,11 +272,18 @@ COOP_PLANNER_NOINLINE bool polishFixedPoint(const RobotSetup<Scalar>& robot,
   using Joints = JointVector<Scalar, Model>;
   using Residual = Eigen::Matrix<Scalar, kDof + 6, 1>;
   int scratch = 0;
-  Vec6<Scalar> lambda = coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch).lambda;
+  CoordinatedStepInfo<Scalar> at_q =
+      coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch);
+  Vec6<Scalar> lambda = at_q.lambda;
   bool clamped = false;
   for (int it = 0; it < iterations; ++it) {
+    // ws holds the coordinated step at q.
+    const Scalar mu2 = at_q.mu2;
+    const Joints v = ws.qdot;
     Residual F;
-    const Scalar mu2 = groupResidual(robot, params, params, ws, q, lambda, b_T_obj_d, scratch, F);
+    F.template head<kDof>() = ws.b;
+    F.template head<kDof>().noalias() += ws.J_obj.transpose() * lambda;
+    F.template tail<6>() = ws.xdot - mu2 * lambda;
     const Residual delta = polishNewtonStep(pe, params, ws, q, lambda, mu2, b_T_obj_d, F);
     const Scalar merit = F.norm();
     Joints next_q = q;
@@ -298,8 +307,7 @@ COOP_PLANNER_NOINLINE bool polishFixedPoint(const RobotSetup<Scalar>& robot,
     // one Euler step of the loop itself, which always heads for its fixed
     // point, with Eq. (14)'s multiplier there. Evaluated either way, so that
     // every iteration costs the same.
-    (void)coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch);
-    const Joints free = q + kFastGroupFallbackDt<Scalar> * ws.qdot;
+    const Joints free = q + kFastGroupFallbackDt<Scalar> * v;
     const Joints euler = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
     const Vec6<Scalar> euler_lambda =
         coordinatedStep(robot, params, ws, euler, b_T_obj_d, true, scratch).lambda;
@@ -309,6 +317,8 @@ COOP_PLANNER_NOINLINE bool polishFixedPoint(const RobotSetup<Scalar>& robot,
     q = next_q;
     lambda = next_lambda;
     clamped = clamped || next_clamped;
+    // The next iterate's coordinated step (also where the last one ends).
+    at_q = coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch);
   }
   return clamped;
 }
