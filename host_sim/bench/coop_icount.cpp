@@ -1,12 +1,15 @@
-// coop-icount SCENARIO local|group [float|double] [fast]: one planner call in a
-// noinline wrapper, for `valgrind --tool=callgrind --toggle-collect=coopIcountCall`
-// (tests/bench/icount.cmake). Without `fast`: the paper preset (paperParams(),
-// the paper's law and Euler loop); `fast`: the smooth law with the Newton
-// solver. Prints the status.
+// coop-icount SCENARIO local|group [float|double] [fast|early]: one planner call
+// in a noinline wrapper, for `valgrind --tool=callgrind
+// --toggle-collect=coopIcountCall` (tests/bench/icount.cmake,
+// run_comparison.sh). Without a fourth argument: the paper preset
+// (paperParams(), the paper's law and Euler loop); `fast`: the default (the
+// smooth law with the Newton solver, every iteration); `early`: the default
+// with the bench's early exit (bench_params.hpp). Prints the status.
 #include <cstdio>
 #include <cstring>
 #include <string>
 
+#include "bench_params.hpp"
 #include "scenarios.hpp"
 
 namespace {
@@ -31,10 +34,14 @@ __attribute__((noinline)) coop::Status run(Call<Scalar>& c) {
                           c.local);
 }
 
+enum class Preset { kPaper, kFast, kEarlyExit };
+
 template <typename Scalar>
-void useFastSolver(coop::Params<Scalar>& p) {
+void usePreset(Preset preset, coop::Params<Scalar>& p) {
+  if (preset == Preset::kPaper) return;
   p.obstacle_law = coop::ObstacleLaw::kSmooth;
   p.solver = coop::Solver::kFast;
+  if (preset == Preset::kEarlyExit) p.early_exit_qdot = Scalar(coop::bench::kFastEarlyExit);
 }
 
 }  // namespace
@@ -49,7 +56,8 @@ extern "C" __attribute__((noinline)) int coopIcountCall(void* call, int is_float
 int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(
-        stderr, "usage: coop-icount SCENARIO local|group [float|double] [fast]\n       scenarios:");
+        stderr,
+        "usage: coop-icount SCENARIO local|group [float|double] [fast|early]\n       scenarios:");
     for (const auto& s : coop::bench::icountScenarios())
       std::fprintf(stderr, " %s", s.name.c_str());
     std::fprintf(stderr, "\n");
@@ -57,7 +65,19 @@ int main(int argc, char** argv) {
   }
   const bool group = std::strcmp(argv[2], "group") == 0;
   const bool is_float = argc > 3 && std::strcmp(argv[3], "float") == 0;
-  const bool fast = argc > 4 && std::strcmp(argv[4], "fast") == 0;
+  if (argc > 3 && !is_float && std::strcmp(argv[3], "double") != 0) {
+    std::fprintf(stderr, "coop-icount: unknown scalar %s (float or double)\n", argv[3]);
+    return 2;
+  }
+  Preset preset = Preset::kPaper;
+  if (argc > 4 && std::strcmp(argv[4], "fast") == 0) {
+    preset = Preset::kFast;
+  } else if (argc > 4 && std::strcmp(argv[4], "early") == 0) {
+    preset = Preset::kEarlyExit;
+  } else if (argc > 4) {
+    std::fprintf(stderr, "coop-icount: unknown preset %s (fast or early)\n", argv[4]);
+    return 2;
+  }
   for (const auto& s : coop::bench::icountScenarios()) {
     if (s.name != argv[1]) continue;
     int st = 0;
@@ -66,13 +86,13 @@ int main(int argc, char** argv) {
       static Call<float> c;
       c.s = &sf;
       c.is_group = group;
-      if (fast) useFastSolver(c.params);
+      usePreset(preset, c.params);
       st = coopIcountCall(&c, 1);
     } else {
       static Call<double> c;
       c.s = &s;
       c.is_group = group;
-      if (fast) useFastSolver(c.params);
+      usePreset(preset, c.params);
       st = coopIcountCall(&c, 0);
     }
     std::printf("%s %s: status %d\n", argv[1], argv[2], st);

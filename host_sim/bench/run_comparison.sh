@@ -21,11 +21,18 @@ rt=()
   --benchmark_out="$tmp/bench.json" --benchmark_out_format=json | tee "$tmp/stdout.txt"
 : >"$tmp/icount.txt"
 if command -v valgrind >/dev/null; then
+  # Presets: paper (the 500-step Euler loop), fast (the default, every
+  # iteration), early (the default with the bench's early exit).
   for s in paper paper_obstacles; do
     for k in local group; do
-      valgrind --tool=callgrind --callgrind-out-file="$tmp/cg" --toggle-collect=coopIcountCall \
-        "$icount" "$s" "$k" double >/dev/null 2>&1
-      echo "$s $k $(grep -E '^(summary|totals):' "$tmp/cg" | head -1 | awk '{print $2}')" >>"$tmp/icount.txt"
+      for preset in paper fast early; do
+        arg=$preset
+        [ "$preset" = paper ] && arg=
+        valgrind --tool=callgrind --callgrind-out-file="$tmp/cg" --toggle-collect=coopIcountCall \
+          "$icount" "$s" "$k" double $arg >/dev/null 2>&1
+        echo "$s $k $preset $(grep -E '^(summary|totals):' "$tmp/cg" | head -1 | awk '{print $2}')" \
+          >>"$tmp/icount.txt"
+      done
     done
   done
 fi
@@ -36,8 +43,8 @@ bench = json.load(open(os.path.join(tmp, "bench.json")))
 rep = json.load(open(os.path.join(tmp, "report.json")))
 icount = {}
 for line in open(os.path.join(tmp, "icount.txt")):
-    s, k, n = line.split()
-    icount[(s, k)] = int(n)
+    s, k, preset, n = line.split()
+    icount[(s, k, preset)] = int(n)
 med = {}
 for b in bench["benchmarks"]:
     if b.get("aggregate_name") == "median":
@@ -67,13 +74,14 @@ for s, acc in rep["accuracy"].items():
         title = "LocalOptim" if kind == "local" else "GroupOptim"
         smooth = us(f"coop_{kind}/smooth/{s}")
         rows = [(f"coop {title}, double, 500 steps", f"coop_{kind}/double/{s}", base, "0 (reference)",
-                 icount.get((s, kind))),
+                 icount.get((s, kind, "paper"))),
                 (f"coop {title}, float, 500 steps", f"coop_{kind}/float/{s}", base, f"{acc['float_' + kind]:.1e}", None),
                 (f"coop {title}, coarse preset (100 x 0.05 s)", f"coop_{kind}/coarse/{s}", base, f"{acc['coarse_' + kind]:.1e}", None),
                 (f"KDL + dynamic Eigen {title}", f"kdl_{kind}/double/{s}", base, f"{acc['kdl_' + kind]:.1e}", None),
                 (f"coop {title}, smooth law, 500 steps", f"coop_{kind}/smooth/{s}", smooth, "(smooth reference)", None),
                 (f"KDL + dynamic Eigen {title}, smooth law", f"kdl_{kind}/smooth/{s}", smooth, f"{acc['kdl_smooth_' + kind]:.1e} (vs coop smooth)", None),
-                (f"coop {title}, fast solver (smooth law)", f"coop_{kind}/fast/{s}", smooth, "its stationary point", None)]
+                (f"coop {title}, fast solver (smooth law)", f"coop_{kind}/fast/{s}", smooth, "its stationary point",
+                 icount.get((s, kind, "fast")))]
         for label, name, ref, err, ic in rows:
             L.append(f"| {label} | {fmt(us(name))} | {ratio(us(name), ref)} | {err} | "
                      f"{'' if ic is None else f'{ic:,}'} |")
@@ -97,6 +105,8 @@ def problem(kind): return "LocalOptim" if kind == "local" else "GroupOptim"
 def e(x): return "n/a" if x is None else f"{x:.1e}"
 def rows_of(s): return peers[s]["rows"]
 def coop_time(s, kind, which): return us(f"peers/coop_{which}_{kind}/{s}")
+# coop's rows in the peer tables and the coop-icount preset of each (callgrind, above).
+coop_preset = {"coop_paper": "paper", "coop_fast": "fast", "coop_fastexit": "early"}
 L.append("\n## Equal accuracy: 1e-6 rad from the converged optimum (issue 18)\n")
 L.append("Every solver starts from the scenario's q_now. The reference is coop's own Euler loop "
          "under the smooth law, run for 60 s (doubled up to 480 s until |qdot| < 1e-9 at its end; "
@@ -122,15 +132,17 @@ for s in [k for k, v in peers.items() if not v["random"]]:
              f"GroupOptim {p['group_reference']['horizon']:.0f} s, |qdot| {p['group_reference']['last_qdot']:.1e}"
              f"{' (damped)' if p['group_reference']['damped'] else ''}. "
              f"Constraint Jacobian vs central differences: {p['constraint_fd_error']:.1e} (relative).\n")
-    L.append("| solver | problem | median per call [us] | ratio to coop default | ratio to coop early exit | ratio to coop paper preset | evaluations to 1e-6 | distance at stop [rad] | own end [rad] | beyond limits [rad] |")
-    L.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    L.append("| solver | problem | median per call [us] | ratio to coop default | ratio to coop early exit | ratio to coop paper preset | evaluations to 1e-6 | distance at stop [rad] | own end [rad] | beyond limits [rad] | instructions |")
+    L.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for r in rows_of(s):
+        ic = icount.get((s, r["kind"], coop_preset.get(r["key"].rsplit("_", 1)[0], "")))
         t = us(f"peers/{r['key']}/{s}")
         ev = str(r["evaluations"]) if r["coop"] or r["reached"] else f"not reached (closest {r['closest']:.1e})"
         L.append(f"| {r['label']} | {problem(r['kind'])} | {fmt(t)} | {ratio(t, coop_time(s, r['kind'], 'fast'))} | "
                  f"{ratio(t, coop_time(s, r['kind'], 'fastexit'))} | "
                  f"{ratio(t, coop_time(s, r['kind'], 'paper'))} | {ev} | {e(r['at_stop'])} | "
-                 f"{'' if r['coop'] else e(r['own_distance'])} | {'' if r['coop'] else e(r['limit_excess'])} |")
+                 f"{'' if r['coop'] else e(r['own_distance'])} | {'' if r['coop'] else e(r['limit_excess'])} | "
+                 f"{'' if ic is None else f'{ic:,}'} |")
 rand = [k for k, v in peers.items() if v["random"]]
 if rand:
     L.append(f"\n### {len(rand)} random scenarios (medians)\n")

@@ -34,6 +34,7 @@ endif()
 # Convergence (issue 8): the smooth law's continuity and the fast solver.
 coop_add_test(test_smooth_law test_smooth_law.cpp LIBS coop::planner)
 coop_add_test(test_potential_hessian test_potential_hessian.cpp LIBS coop::planner)
+coop_add_test(test_early_exit_obstacle_work test_early_exit_obstacle_work.cpp LIBS coop::planner)
 coop_add_test(test_group_residual_jacobian test_group_residual_jacobian.cpp LIBS coop::planner)
 coop_add_test(test_fast_solver test_fast_solver.cpp LIBS coop::planner)
 # Where the Newton solver lands against the long Euler run, from 200 random

@@ -40,7 +40,9 @@
 // so the instruction count does not depend on the input unless early_exit_qdot
 // > 0 stops it (then at the first iterate whose residual |b| or |F| is below it
 // and where P curves upwards: H positive definite, or, along GroupOptim's
-// constraint, a positive curvature).
+// constraint, a positive curvature; and the obstacle terms skip the empty
+// slots and the POIs no obstacle reaches, which changes no iterate:
+// PlannerWorkspace::fixed_work).
 // Results: convergence.steps = iterations whose starting residual was above
 // the solver's tolerance, last_qdot = |A^-1 b| (LocalOptim; the Euler step at the
 // result) or |qdot| of the coordinated step (GroupOptim). The integrated costs
@@ -144,7 +146,8 @@ Scalar potential(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p
     P += Scalar(0.5) * x.dot(pe.W1 * x);
   }
   Scalar obs = Scalar(0);
-  for (int j = first_poi; j < kPoiCount; ++j) {
+  const int poi_end = visitedSlots(ws) > 0 ? kPoiCount : first_poi;
+  for (int j = first_poi; j < poi_end; ++j) {
     const Vec3<Scalar> x = poiAt(ws, j);
     const SlotArray rx = x.x() - ws.ox;
     const SlotArray ry = x.y() - ws.oy;

@@ -55,6 +55,9 @@ ObstacleMoments<Scalar> obstacleMoments(
     int& switches) {
   constexpr auto kSlots = static_cast<std::size_t>(PlannerWorkspace<Scalar, Model>::kSlots);
   using Slots = std::array<Scalar, kSlots>;
+  // No slot to visit (no obstacle, and the call need not cost the same for
+  // every input): every sum is zero, and no weight was or is active.
+  if (visitedSlots(ws) == 0) return ObstacleMoments<Scalar>{};
   const Scalar* ox = ws.ox.data();
   const Scalar* oy = ws.oy.data();
   const Scalar* oz = ws.oz.data();

@@ -75,6 +75,9 @@ struct Params {
   /// Optional early exit (never the default); 0 = off. Euler loops: stop once
   /// |qdot| < this [rad/s]. Fast solver: stop at the first iterate whose
   /// residual is below this and that is a minimum (not a saddle or maximum).
+  /// With it on, a call's cost depends on its input anyway, so the obstacle
+  /// terms also skip the empty slots and the POIs no obstacle reaches (the
+  /// same iterates; PlannerWorkspace::fixed_work).
   Scalar early_exit_qdot = Scalar(0);
 
   /// Self-motion rate limit between two coordinated references (beyond the

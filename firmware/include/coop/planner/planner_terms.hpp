@@ -3,7 +3,9 @@
 // shared by LocalOptim and GroupOptim. Every (POI, obstacle) pair over the
 // whole obstacle capacity, and every joint-limit term, is evaluated in every
 // step, with a zero weight when inactive, so the instruction count does not
-// depend on the input.
+// depend on the input; a call that may stop early (early_exit_qdot > 0)
+// skips the empty slots and the POIs no obstacle reaches instead
+// (PlannerWorkspace::fixed_work).
 
 #include <algorithm>
 #include <cmath>
@@ -87,6 +89,8 @@ void prepare(const Params<Scalar, Model>& params, const RobotSetup<Scalar>& robo
     ws.uz(k) = line ? o.dir.z() : Scalar(0);
     ws.in_use(k) = live ? Scalar(1) : Scalar(0);
   }
+  ws.live_slots = static_cast<int>(w_obstacles.size);
+  ws.fixed_work = !(params.early_exit_qdot > Scalar(0));
   for (auto& a : ws.was_active) a.setZero();
   ws.R.setZero();
   ws.t.setZero();
@@ -128,10 +132,18 @@ void evaluatePoi(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar, M
   const auto k = static_cast<std::size_t>(j);
   const Vec3<Scalar> x = poiAt(ws, j);
   const ObstacleMoments<Scalar> m = obstacleMoments(params, ws, x, ws.was_active[k], switches);
+  const int row = kTransportRows + 3 * j;
+  if (!ws.fixed_work && m.S == Scalar(0)) {
+    // No obstacle reaches the POI: its rows, target and offset are zero, as
+    // below (sqrt(S) = 0), without its Jacobian.
+    ws.R.template middleRows<3>(row).setZero();
+    ws.t.template segment<3>(row).setZero();
+    ws.cost_offset[k] = Scalar(0);
+    return;
+  }
   const Scalar root = std::sqrt(m.S);
   // 1 / sqrt(S) for S > 0 and 0 for S = 0, without a branch or an overflow.
   const Scalar inv_root = root / std::max(m.S, std::numeric_limits<Scalar>::min());
-  const int row = kTransportRows + 3 * j;
   if (kAllPois[k] == Poi::kObject) {
     ws.Jv = ws.J_obj.template topRows<3>();
   } else {

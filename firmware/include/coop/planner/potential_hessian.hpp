@@ -43,7 +43,9 @@ void addObstacleHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<S
   Scalar mxx = Scalar(0), myy = Scalar(0), mzz = Scalar(0);
   Scalar mxy = Scalar(0), mxz = Scalar(0), myz = Scalar(0);
   Scalar sdx = Scalar(0), sdy = Scalar(0), sdz = Scalar(0);
-  for (int n = 0; n < PlannerWorkspace<Scalar, Model>::kSlots; ++n) {
+  bool in_reach = false;  // some slot's c != 0: M or D can be non-zero
+  const int slots = visitedSlots(ws);
+  for (int n = 0; n < slots; ++n) {
     const Scalar ux = ws.ux(n), uy = ws.uy(n), uz = ws.uz(n);
     const Scalar rx = x.x() - ws.ox(n);
     const Scalar ry = x.y() - ws.oy(n);
@@ -54,6 +56,7 @@ void addObstacleHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<S
     const Scalar dz = rz - along * uz;
     const Scalar r = std::sqrt(dx * dx + dy * dy + dz * dz);
     const Scalar c = std::min(std::max((p.r_obs - r) / band, Scalar(0)), Scalar(1));
+    in_reach = in_reach || c != Scalar(0);
     const Scalar s = ws.in_use(n) * (c * c * (Scalar(3) - Scalar(2) * c));
     const Scalar w = ws.in_use(n) * (-Scalar(6) * c * (Scalar(1) - c) / band) /
                      std::max(r, std::numeric_limits<Scalar>::min());
@@ -67,6 +70,9 @@ void addObstacleHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<S
     sdy += s * dy;
     sdz += s * dz;
   }
+  // Out of every obstacle's reach M = 0 and D = 0: the terms below add exact
+  // zeros. Skipped only where the work need not be fixed (ws.fixed_work).
+  if (!ws.fixed_work && !in_reach) return;
   Mat3<Scalar> M;
   M << mxx, mxy, mxz, mxy, myy, myz, mxz, myz, mzz;
   const Vec3<Scalar> D(sdx, sdy, sdz);
