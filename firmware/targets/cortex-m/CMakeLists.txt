@@ -118,21 +118,22 @@ coop_add_memory_test(coop_planner_image 16384 65536)
 # Constant time (issue 6 asks it of the M7; the M4F's counts are the
 # README's figures for that target). The ceiling holds the cycle to 2 % above
 # the largest measured cycle of the default planner (2026-12-18, the exact
-# polish; Panda: M7 5.53 M, M4F 7.60 M instructions; iiwa 14: M7 5.49 M, M4F
-# 7.55 M; the five scenarios within 0.24 %): GCC's inlining
+# polish and the early exit's obstacle skips; Panda: M7 5.55 M, M4F 7.62 M
+# instructions; iiwa 14: M7 5.51 M, M4F 7.57 M; the five scenarios within
+# 0.24 %): GCC's inlining
 # across the image is fragile, and an unrelated header change once added 9 %
 # to the M7 cycle unnoticed. Lower it with the README when the cycle gets
 # cheaper.
 if(COOP_MODEL STREQUAL "iiwa14")
   if(COOP_TARGET_SCALAR STREQUAL "float")
-    set(cycle_ceiling 7703000)
+    set(cycle_ceiling 7721000)
   else()
-    set(cycle_ceiling 5602000)
+    set(cycle_ceiling 5624000)
   endif()
 elseif(COOP_TARGET_SCALAR STREQUAL "float")
-  set(cycle_ceiling 7753000)
+  set(cycle_ceiling 7774000)
 else()
-  set(cycle_ceiling 5639000)
+  set(cycle_ceiling 5661000)
 endif()
 add_test(NAME cortex_m.planner_cycle_constant_time
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/count_instructions.sh 1
