@@ -36,12 +36,15 @@ __attribute__((noinline)) coop::Status run(Call<Scalar>& c) {
 
 enum class Preset { kPaper, kFast, kEarlyExit };
 
+/// The parameters of each preset, as bench_params.hpp builds them (there
+/// in double only): paperParams(), Params{} (fastParams) and Params{} with
+/// the bench's early exit (fastEarlyExitParams).
 template <typename Scalar>
-void usePreset(Preset preset, coop::Params<Scalar>& p) {
-  if (preset == Preset::kPaper) return;
-  p.obstacle_law = coop::ObstacleLaw::kSmooth;
-  p.solver = coop::Solver::kFast;
+coop::Params<Scalar> presetParams(Preset preset) {
+  if (preset == Preset::kPaper) return coop::paperParams<Scalar>();
+  coop::Params<Scalar> p;
   if (preset == Preset::kEarlyExit) p.early_exit_qdot = Scalar(coop::bench::kFastEarlyExit);
+  return p;
 }
 
 }  // namespace
@@ -86,13 +89,13 @@ int main(int argc, char** argv) {
       static Call<float> c;
       c.s = &sf;
       c.is_group = group;
-      usePreset(preset, c.params);
+      c.params = presetParams<float>(preset);
       st = coopIcountCall(&c, 1);
     } else {
       static Call<double> c;
       c.s = &s;
       c.is_group = group;
-      usePreset(preset, c.params);
+      c.params = presetParams<double>(preset);
       st = coopIcountCall(&c, 0);
     }
     std::printf("%s %s: status %d\n", argv[1], argv[2], st);

@@ -89,10 +89,10 @@ TEST(EarlyExitObstacleWork, EveryObstacleTermIsBitIdenticalToTheFixedWork) {
     PlannerWorkspace<double> ws;
     detail::prepare(early, robot, obstacles, ws);
     ASSERT_FALSE(ws.fixed_work);
-    ASSERT_EQ(visitedSlots(ws), count);
+    ASSERT_EQ(ws.visited_slots, count);
     detail::prepare(fixed, robot, obstacles, ws);
     ASSERT_TRUE(ws.fixed_work);
-    ASSERT_EQ(visitedSlots(ws), PlannerWorkspace<double>::kSlots);
+    ASSERT_EQ(ws.visited_slots, PlannerWorkspace<double>::kSlots);
     // How many POIs are out of every obstacle's reach (the skipped ones).
     (void)detail::potential(robot, fixed, ws, q, b_T_goal, 0, true);
     for (int j = 0; j < kPoiCount; ++j) {

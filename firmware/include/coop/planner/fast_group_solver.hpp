@@ -281,9 +281,7 @@ COOP_PLANNER_NOINLINE bool polishFixedPoint(const RobotSetup<Scalar>& robot,
     const Scalar mu2 = at_q.mu2;
     const Joints v = ws.qdot;
     Residual F;
-    F.template head<kDof>() = ws.b;
-    F.template head<kDof>().noalias() += ws.J_obj.transpose() * lambda;
-    F.template tail<6>() = ws.xdot - mu2 * lambda;
+    assembleGroupResidual(ws, lambda, mu2, F);
     const Residual delta = polishNewtonStep(pe, params, ws, q, lambda, mu2, b_T_obj_d, F);
     const Scalar merit = F.norm();
     Joints next_q = q;

@@ -146,7 +146,7 @@ Scalar potential(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p
     P += Scalar(0.5) * x.dot(pe.W1 * x);
   }
   Scalar obs = Scalar(0);
-  const int poi_end = visitedSlots(ws) > 0 ? kPoiCount : first_poi;
+  const int poi_end = ws.visited_slots > 0 ? kPoiCount : first_poi;
   for (int j = first_poi; j < poi_end; ++j) {
     const Vec3<Scalar> x = poiAt(ws, j);
     const SlotArray rx = x.x() - ws.ox;
@@ -273,6 +273,17 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   return Status::kOk;
 }
 
+/// F = [Theta + J_obj^T lambda; K_trp x~ - mu2 lambda] from the system in ws
+/// (Theta in ws.b, J_obj, K_trp x~ in ws.xdot): groupResidual's and the
+/// polish's.
+template <typename Scalar, typename Model>
+void assembleGroupResidual(const PlannerWorkspace<Scalar, Model>& ws, const Vec6<Scalar>& lambda,
+                           Scalar mu2, Eigen::Matrix<Scalar, Model::kDof + 6, 1>& F) {
+  F.template head<Model::kDof>() = ws.b;
+  F.template head<Model::kDof>().noalias() += ws.J_obj.transpose() * lambda;
+  F.template tail<6>() = ws.xdot - mu2 * lambda;
+}
+
 /// The KKT residual of GroupOptim at (q, lambda),
 ///   F = [Theta(q) + J(q)^T lambda ; K_trp x~(T_obj_d, T_obj(q)) - mu^2(q) lambda],
 /// zero exactly where the constrained Euler loop of Alg. 2 stops (qdot = 0),
@@ -284,12 +295,9 @@ Scalar groupResidual(const RobotSetup<Scalar>& robot, const Params<Scalar, Model
                      const JointVector<Scalar, Model>& q, const Vec6<Scalar>& lambda,
                      const Transform<Scalar>& b_T_obj_d, int& switches,
                      Eigen::Matrix<Scalar, Model::kDof + 6, 1>& F) {
-  constexpr int kDof = Model::kDof;
   (void)groupSystem(robot, p, params, ws, q, b_T_obj_d, switches);
   const Scalar mu2 = objectDamping(params, ws, true);
-  F.template head<kDof>() = ws.b;
-  F.template head<kDof>().noalias() += ws.J_obj.transpose() * lambda;
-  F.template tail<6>() = ws.xdot - mu2 * lambda;
+  assembleGroupResidual(ws, lambda, mu2, F);
   return mu2;
 }
 

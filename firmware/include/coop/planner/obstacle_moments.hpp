@@ -57,7 +57,7 @@ ObstacleMoments<Scalar> obstacleMoments(
   using Slots = std::array<Scalar, kSlots>;
   // No slot to visit (no obstacle, and the call need not cost the same for
   // every input): every sum is zero, and no weight was or is active.
-  if (visitedSlots(ws) == 0) return ObstacleMoments<Scalar>{};
+  if (ws.visited_slots == 0) return ObstacleMoments<Scalar>{};
   const Scalar* ox = ws.ox.data();
   const Scalar* oy = ws.oy.data();
   const Scalar* oz = ws.oz.data();

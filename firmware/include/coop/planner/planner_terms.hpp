@@ -89,8 +89,9 @@ void prepare(const Params<Scalar, Model>& params, const RobotSetup<Scalar>& robo
     ws.uz(k) = line ? o.dir.z() : Scalar(0);
     ws.in_use(k) = live ? Scalar(1) : Scalar(0);
   }
-  ws.live_slots = static_cast<int>(w_obstacles.size);
   ws.fixed_work = !(params.early_exit_qdot > Scalar(0));
+  ws.visited_slots =
+      ws.fixed_work ? PlannerWorkspace<Scalar, Model>::kSlots : static_cast<int>(w_obstacles.size);
   for (auto& a : ws.was_active) a.setZero();
   ws.R.setZero();
   ws.t.setZero();

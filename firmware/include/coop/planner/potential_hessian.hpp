@@ -44,8 +44,7 @@ void addObstacleHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<S
   Scalar mxy = Scalar(0), mxz = Scalar(0), myz = Scalar(0);
   Scalar sdx = Scalar(0), sdy = Scalar(0), sdz = Scalar(0);
   bool in_reach = false;  // some slot's c != 0: M or D can be non-zero
-  const int slots = visitedSlots(ws);
-  for (int n = 0; n < slots; ++n) {
+  for (int n = 0; n < ws.visited_slots; ++n) {
     const Scalar ux = ws.ux(n), uy = ws.uy(n), uz = ws.uz(n);
     const Scalar rx = x.x() - ws.ox(n);
     const Scalar ry = x.y() - ws.oy(n);

@@ -51,14 +51,16 @@ struct PlannerWorkspace {
   SlotArray ox, oy, oz;  ///< a point of the obstacle [m]
   SlotArray ux, uy, uz;  ///< unit direction for a line, 0 for a point
   SlotArray in_use;      ///< 1 live, 0 empty
-  int live_slots = 0;    ///< the live slots are [0, live_slots)
   /// Every obstacle term over every slot, so that a call costs the same for
   /// every input: true unless the call may stop early (early_exit_qdot > 0).
   /// A call that may stop early costs what its input asks for anyway; there
   /// the obstacle terms visit only the live slots and skip a POI that no
-  /// obstacle reaches (visitedSlots, obstacleMoments, addObstacleHessian):
+  /// obstacle reaches (obstacleMoments, evaluatePoi, addObstacleHessian):
   /// what they skip adds exact zeros, so the iterates are the same.
   bool fixed_work = true;
+  /// The slots the obstacle terms visit, [0, visited_slots): every slot with
+  /// fixed_work, else the live ones (prepare sets both).
+  int visited_slots = kSlots;
 
   /// Per-call constants derived from Params.
   Mat6<Scalar> L1t;                  ///< W1 = L1 L1^T, upper factor L1^T
@@ -90,11 +92,5 @@ struct PlannerWorkspace {
   FixedCholesky<Scalar, 6> chol6;
   Vec6<Scalar> sigma_vector;  ///< inverse-iteration vector for sigma_min(J_obj)
 };
-
-/// The obstacle slots the obstacle terms visit (see fixed_work).
-template <typename Scalar, typename Model>
-int visitedSlots(const PlannerWorkspace<Scalar, Model>& ws) {
-  return ws.fixed_work ? PlannerWorkspace<Scalar, Model>::kSlots : ws.live_slots;
-}
 
 }  // namespace coop
