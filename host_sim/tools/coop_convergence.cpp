@@ -5,7 +5,12 @@
 //      |qdot|, the change of the result between a 5 s and a 50 s horizon, and
 //      how far the reference moves when the obstacle moves by 1 mm;
 //  (b) the fast solver against the Euler loop (smooth law): iterations, time,
-//      residual, and the distance of each result to the 50 s-horizon reference.
+//      residual, and the distance of each result to the 50 s-horizon reference;
+//  (c) on the random scenarios, how many fast results (default and early exit)
+//      land within 1e-8 rad of where a 200 s Euler run settles, and for each
+//      one that does not, how slowly the Euler flow moves on its way there
+//      (a flow that nearly stops has passed close to a saddle, where the side
+//      it leaves by is decided by small differences).
 // Usage: coop-convergence [--random N] [--seed S] [--verbose 1]
 #include <algorithm>
 #include <chrono>
@@ -250,6 +255,98 @@ void solverTable(const char* title, const std::vector<Scenario>& scenarios) {
       fast.fast_iterations, unconverged);
 }
 
+// |qdot| of the Euler flow from the same start after T seconds (`euler`'s law).
+template <typename Solve>
+void printFlowSpeeds(const Params<double>& euler, Solve&& solve) {
+  std::printf("      Euler flow |qdot| at");
+  for (const double T : {0.5, 1.0, 2.0, 3.0, 5.0, 10.0}) {
+    Params<double> p = euler;
+    p.T_itr = T;
+    p.early_exit_qdot = 0.0;
+    std::printf(" %g s: %.2g%s", T, solve(p), T < 10.0 ? "," : "\n");
+  }
+}
+
+void basinTable(const char* title, const std::vector<Scenario>& scenarios) {
+  constexpr double kConverged = 1e-9;
+  constexpr double kAgreement = 1e-8;
+  Params<double> fast;
+  Params<double> early = fast;
+  early.early_exit_qdot = 1e-7;
+  Params<double> euler = fast;
+  euler.solver = Solver::kEuler;
+  euler.T_itr = 200.0;
+  euler.early_exit_qdot = 1e-10;
+  PlannerWorkspace<double> ws;
+  int compared[2] = {0, 0};
+  int within[2] = {0, 0};
+  int early_within[2] = {0, 0};
+  std::printf(
+      "\n## (c) %s: where the fast solver lands (200 s Euler run, converged to |qdot| < 1e-9)\n",
+      title);
+  int n = 0;
+  for (const Scenario& s : scenarios) {
+    const ObstacleSet<double> obstacles = s.obstacleSet();
+    PoseSet<double, kMaxRobots> proposals;
+    for (int r = 0; r < 2; ++r) {
+      const RobotSetup<double>& robot = s.robots[std::size_t(r)];
+      LocalResult<double> f, e, x;
+      if (localOptim(robot, fast, ws, s.q0[r], s.goal, obstacles, f) != Status::kOk ||
+          localOptim(robot, early, ws, s.q0[r], s.goal, obstacles, x) != Status::kOk ||
+          localOptim(robot, euler, ws, s.q0[r], s.goal, obstacles, e) != Status::kOk) {
+        std::fprintf(stderr, "localOptim failed on random scenario %d\n", n);
+        std::exit(1);
+      }
+      (void)proposals.push(e.w_T_obj_d0);
+      if (e.convergence.last_qdot >= kConverged) continue;
+      ++compared[0];
+      const double d = maxAbs(f.q_d0, e.q_d0);
+      within[0] += d < kAgreement ? 1 : 0;
+      early_within[0] += maxAbs(x.q_d0, e.q_d0) < 1e-6 ? 1 : 0;
+      if (d < kAgreement) continue;
+      std::printf(
+          "  LocalOptim, scenario %d robot %d: %.3g rad off (fast: |qdot| %.2g, %d iterations)\n",
+          n, r + 1, d, f.convergence.last_qdot, f.convergence.steps);
+      printFlowSpeeds(euler, [&](const Params<double>& p) {
+        LocalResult<double> t;
+        (void)localOptim(robot, p, ws, s.q0[r], s.goal, obstacles, t);
+        return t.convergence.last_qdot;
+      });
+    }
+    Transform<double> agreed;
+    if (agreeOnObjectPose(proposals, agreed) != Status::kOk) std::exit(1);
+    for (int r = 0; r < 2; ++r) {
+      const RobotSetup<double>& robot = s.robots[std::size_t(r)];
+      GroupResult<double> f, e, x;
+      if (groupOptim(robot, fast, ws, s.q0[r], agreed, obstacles, f) != Status::kOk ||
+          groupOptim(robot, early, ws, s.q0[r], agreed, obstacles, x) != Status::kOk ||
+          groupOptim(robot, euler, ws, s.q0[r], agreed, obstacles, e) != Status::kOk) {
+        std::fprintf(stderr, "groupOptim failed on random scenario %d\n", n);
+        std::exit(1);
+      }
+      if (e.convergence.last_qdot >= kConverged) continue;
+      ++compared[1];
+      const double d = maxAbs(f.q_d, e.q_d);
+      within[1] += d < kAgreement ? 1 : 0;
+      early_within[1] += maxAbs(x.q_d, e.q_d) < 1e-6 ? 1 : 0;
+      if (d < kAgreement) continue;
+      std::printf(
+          "  GroupOptim, scenario %d robot %d: %.3g rad off (fast: |qdot| %.2g, %d iterations)\n",
+          n, r + 1, d, f.convergence.last_qdot, f.convergence.steps);
+      printFlowSpeeds(euler, [&](const Params<double>& p) {
+        GroupResult<double> t;
+        (void)groupOptim(robot, p, ws, s.q0[r], agreed, obstacles, t);
+        return t.convergence.last_qdot;
+      });
+    }
+    ++n;
+  }
+  std::printf("LocalOptim: %d of %d within 1e-8 rad (early exit within 1e-6: %d)\n", within[0],
+              compared[0], early_within[0]);
+  std::printf("GroupOptim: %d of %d within 1e-8 rad (early exit within 1e-6: %d)\n", within[1],
+              compared[1], early_within[1]);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -271,5 +368,6 @@ int main(int argc, char** argv) {
   lawTable("random scenarios", random);
   solverTable("paper scenarios", paper);
   solverTable("random scenarios", random);
+  basinTable("random scenarios", random);
   return 0;
 }
