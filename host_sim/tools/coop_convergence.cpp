@@ -6,7 +6,7 @@
 //      how far the reference moves when the obstacle moves by 1 mm;
 //  (b) the fast solver against the Euler loop (smooth law): iterations, time,
 //      residual, and the distance of each result to the 50 s-horizon reference;
-//  (c) on the random scenarios, how many fast results (default and early exit)
+//  (i) on the random scenarios, how many fast results (default and early exit)
 //      land within 1e-8 rad of where a 200 s Euler run settles, and for each
 //      one that does not, how slowly the Euler flow moves on its way there
 //      (a flow that nearly stops has passed close to a saddle, where the side
@@ -282,7 +282,7 @@ void basinTable(const char* title, const std::vector<Scenario>& scenarios) {
   int within[2] = {0, 0};
   int early_within[2] = {0, 0};
   std::printf(
-      "\n## (c) %s: where the fast solver lands (200 s Euler run, converged to |qdot| < 1e-9)\n",
+      "\n## (i) %s: where the fast solver lands (200 s Euler run, converged to |qdot| < 1e-9)\n",
       title);
   int n = 0;
   for (const Scenario& s : scenarios) {

@@ -30,7 +30,9 @@
 //    falling along the trials before it (a rise marks a hump of P the flow
 //    would not cross).
 // Measured on 200 random robots (test_newton_accuracy, CONVERGENCE.md): all
-// land on the point where a long Euler run settles, to 1e-8 rad.
+// land on the point where a long Euler run settles, to 1e-8 rad; on 3,000
+// more, 2,991 of 2,997 (the others start where the flow passes close to a
+// saddle, or travel farther than the iteration cap reaches: CONVERGENCE.md (i)).
 //
 // GroupOptim: fast_group_solver.hpp (Newton steps along the constraint of
 // Eq. 11). groupResidual below is its KKT residual, shared with the tests.
@@ -130,24 +132,51 @@ auto limitPotential(const Eigen::ArrayBase<Derived>& u) {
       .eval();
 }
 
-/// P(q) for the POIs from first_poi on; the transport term only when
-/// with_transport (LocalOptim). `pe` = gainWeightedParams, ws prepared with it.
-/// Overwrites ws.kin and ws.b_T_obj.
+/// Sum over the POIs from first_poi on and the obstacle slots of in_use *
+/// smoothObstaclePotential(distance) at the POIs in ws: P's obstacle term
+/// without its weight.
+///
+/// The fixed work takes a POI at a time, every slot at once (the empty ones
+/// add exact zeros). Where the work need not be fixed and at most two slots
+/// are visited (ws.visited_slots), it takes every POI at once and only the
+/// visited slots: each POI's sum then has at most two terms that are not
+/// exact zeros, so the order of the sum cannot change a bit, and the POIs are
+/// summed in the same order in both: both give the same P. Flash-constrained
+/// builds (COOP_PLANNER_COMPACT: the Cortex-M images, which run the fixed
+/// work) leave that path out (it is 960 B of the M7 image).
 template <typename Scalar, typename Model>
-Scalar potential(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& pe,
-                 PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q,
-                 const Transform<Scalar>& b_T_goal, int first_poi, bool with_transport) {
-  using SlotArray = typename PlannerWorkspace<Scalar, Model>::SlotArray;
-  forwardKinematics(ws.kin, q);
-  ws.b_T_obj = ws.kin.tcp * robot.ee_T_obj;
-  Scalar P = Scalar(0);
-  if (with_transport) {
-    const Vec6<Scalar> x = poseError(b_T_goal, ws.b_T_obj);
-    P += Scalar(0.5) * x.dot(pe.W1 * x);
-  }
+Scalar obstaclePotential(const Params<Scalar, Model>& pe, const PlannerWorkspace<Scalar, Model>& ws,
+                         int first_poi) {
   Scalar obs = Scalar(0);
-  const int poi_end = ws.visited_slots > 0 ? kPoiCount : first_poi;
-  for (int j = first_poi; j < poi_end; ++j) {
+  if (ws.visited_slots == 0) return obs;
+#if !defined(COOP_PLANNER_COMPACT)
+  if (ws.visited_slots <= 2) {
+    using PoiArray = Eigen::Array<Scalar, kPoiCount, 1>;
+    PoiArray px, py, pz;
+    for (int j = 0; j < kPoiCount; ++j) {
+      const Vec3<Scalar> x = poiAt(ws, j);
+      px(j) = x.x();
+      py(j) = x.y();
+      pz(j) = x.z();
+    }
+    PoiArray per_poi = PoiArray::Zero();
+    for (int n = 0; n < ws.visited_slots; ++n) {
+      const PoiArray rx = px - ws.ox(n);
+      const PoiArray ry = py - ws.oy(n);
+      const PoiArray rz = pz - ws.oz(n);
+      const PoiArray along = rx * ws.ux(n) + ry * ws.uy(n) + rz * ws.uz(n);
+      const PoiArray dx = rx - along * ws.ux(n);
+      const PoiArray dy = ry - along * ws.uy(n);
+      const PoiArray dz = rz - along * ws.uz(n);
+      const PoiArray r = (dx * dx + dy * dy + dz * dz).sqrt();
+      per_poi += ws.in_use(n) * smoothObstaclePotential(r, pe.r_obs, pe.obstacle_band);
+    }
+    for (int j = first_poi; j < kPoiCount; ++j) obs += per_poi(j);
+    return obs;
+  }
+#endif
+  using SlotArray = typename PlannerWorkspace<Scalar, Model>::SlotArray;
+  for (int j = first_poi; j < kPoiCount; ++j) {
     const Vec3<Scalar> x = poiAt(ws, j);
     const SlotArray rx = x.x() - ws.ox;
     const SlotArray ry = x.y() - ws.oy;
@@ -159,7 +188,24 @@ Scalar potential(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p
     const SlotArray r = (dx * dx + dy * dy + dz * dz).sqrt();
     obs += (ws.in_use * smoothObstaclePotential(r, pe.r_obs, pe.obstacle_band)).sum();
   }
-  P += pe.W_obs(0, 0) * obs;
+  return obs;
+}
+
+/// P(q) for the POIs from first_poi on; the transport term only when
+/// with_transport (LocalOptim). `pe` = gainWeightedParams, ws prepared with it.
+/// Overwrites ws.kin and ws.b_T_obj.
+template <typename Scalar, typename Model>
+Scalar potential(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& pe,
+                 PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q,
+                 const Transform<Scalar>& b_T_goal, int first_poi, bool with_transport) {
+  forwardKinematics(ws.kin, q);
+  ws.b_T_obj = ws.kin.tcp * robot.ee_T_obj;
+  Scalar P = Scalar(0);
+  if (with_transport) {
+    const Vec6<Scalar> x = poseError(b_T_goal, ws.b_T_obj);
+    P += Scalar(0.5) * x.dot(pe.W1 * x);
+  }
+  P += pe.W_obs(0, 0) * obstaclePotential(pe, ws, first_poi);
   const JointVector<Scalar, Model> e = q - pe.q_mpb;
   P += Scalar(0.5) * e.dot(pe.W3 * e);
   const Scalar m = pe.limit_margin;
