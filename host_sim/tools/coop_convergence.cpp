@@ -267,20 +267,53 @@ void printFlowSpeeds(const Params<double>& euler, Solve&& solve) {
   }
 }
 
-void basinTable(const char* title, const std::vector<Scenario>& scenarios) {
+// How many of one problem's results land where the Euler run settles.
+struct Landing {
+  int compared = 0;
+  int within = 0;
+  int early_within = 0;
+};
+
+// One robot's problem (`name`, solved by `solve(params, result)`) with the
+// default, the early exit and the 200 s Euler run from the same start, into
+// `tally`; the Euler result in `e`. A result that lands elsewhere is printed
+// with the flow's speed along the way.
+template <typename Result, typename Solve, typename Joints>
+void tallyLanding(const char* name, int n, int r, const Params<double>& euler, Solve&& solve,
+                  Joints&& joints, Landing& tally, Result& e) {
   constexpr double kConverged = 1e-9;
   constexpr double kAgreement = 1e-8;
-  Params<double> fast;
-  Params<double> early = fast;
+  Params<double> early;
   early.early_exit_qdot = 1e-7;
-  Params<double> euler = fast;
+  Result f, x;
+  if (solve(Params<double>(), f) != Status::kOk || solve(early, x) != Status::kOk ||
+      solve(euler, e) != Status::kOk) {
+    std::fprintf(stderr, "%s failed on random scenario %d\n", name, n);
+    std::exit(1);
+  }
+  if (e.convergence.last_qdot >= kConverged) return;
+  ++tally.compared;
+  const double d = maxAbs(joints(f), joints(e));
+  tally.within += d < kAgreement ? 1 : 0;
+  tally.early_within += maxAbs(joints(x), joints(e)) < 1e-6 ? 1 : 0;
+  if (d < kAgreement) return;
+  std::printf("  %s, scenario %d robot %d: %.3g rad off (fast: |qdot| %.2g, %d iterations)\n", name,
+              n, r + 1, d, f.convergence.last_qdot, f.convergence.steps);
+  printFlowSpeeds(euler, [&](const Params<double>& p) {
+    Result t;
+    (void)solve(p, t);
+    return t.convergence.last_qdot;
+  });
+}
+
+void basinTable(const char* title, const std::vector<Scenario>& scenarios) {
+  Params<double> euler;
   euler.solver = Solver::kEuler;
   euler.T_itr = 200.0;
   euler.early_exit_qdot = 1e-10;
   PlannerWorkspace<double> ws;
-  int compared[2] = {0, 0};
-  int within[2] = {0, 0};
-  int early_within[2] = {0, 0};
+  Landing local;
+  Landing group;
   std::printf(
       "\n## (i) %s: where the fast solver lands (200 s Euler run, converged to |qdot| < 1e-9)\n",
       title);
@@ -290,61 +323,33 @@ void basinTable(const char* title, const std::vector<Scenario>& scenarios) {
     PoseSet<double, kMaxRobots> proposals;
     for (int r = 0; r < 2; ++r) {
       const RobotSetup<double>& robot = s.robots[std::size_t(r)];
-      LocalResult<double> f, e, x;
-      if (localOptim(robot, fast, ws, s.q0[r], s.goal, obstacles, f) != Status::kOk ||
-          localOptim(robot, early, ws, s.q0[r], s.goal, obstacles, x) != Status::kOk ||
-          localOptim(robot, euler, ws, s.q0[r], s.goal, obstacles, e) != Status::kOk) {
-        std::fprintf(stderr, "localOptim failed on random scenario %d\n", n);
-        std::exit(1);
-      }
+      LocalResult<double> e;
+      tallyLanding(
+          "LocalOptim", n, r, euler,
+          [&](const Params<double>& p, LocalResult<double>& out) {
+            return localOptim(robot, p, ws, s.q0[r], s.goal, obstacles, out);
+          },
+          [](const LocalResult<double>& res) { return res.q_d0; }, local, e);
       (void)proposals.push(e.w_T_obj_d0);
-      if (e.convergence.last_qdot >= kConverged) continue;
-      ++compared[0];
-      const double d = maxAbs(f.q_d0, e.q_d0);
-      within[0] += d < kAgreement ? 1 : 0;
-      early_within[0] += maxAbs(x.q_d0, e.q_d0) < 1e-6 ? 1 : 0;
-      if (d < kAgreement) continue;
-      std::printf(
-          "  LocalOptim, scenario %d robot %d: %.3g rad off (fast: |qdot| %.2g, %d iterations)\n",
-          n, r + 1, d, f.convergence.last_qdot, f.convergence.steps);
-      printFlowSpeeds(euler, [&](const Params<double>& p) {
-        LocalResult<double> t;
-        (void)localOptim(robot, p, ws, s.q0[r], s.goal, obstacles, t);
-        return t.convergence.last_qdot;
-      });
     }
     Transform<double> agreed;
     if (agreeOnObjectPose(proposals, agreed) != Status::kOk) std::exit(1);
     for (int r = 0; r < 2; ++r) {
       const RobotSetup<double>& robot = s.robots[std::size_t(r)];
-      GroupResult<double> f, e, x;
-      if (groupOptim(robot, fast, ws, s.q0[r], agreed, obstacles, f) != Status::kOk ||
-          groupOptim(robot, early, ws, s.q0[r], agreed, obstacles, x) != Status::kOk ||
-          groupOptim(robot, euler, ws, s.q0[r], agreed, obstacles, e) != Status::kOk) {
-        std::fprintf(stderr, "groupOptim failed on random scenario %d\n", n);
-        std::exit(1);
-      }
-      if (e.convergence.last_qdot >= kConverged) continue;
-      ++compared[1];
-      const double d = maxAbs(f.q_d, e.q_d);
-      within[1] += d < kAgreement ? 1 : 0;
-      early_within[1] += maxAbs(x.q_d, e.q_d) < 1e-6 ? 1 : 0;
-      if (d < kAgreement) continue;
-      std::printf(
-          "  GroupOptim, scenario %d robot %d: %.3g rad off (fast: |qdot| %.2g, %d iterations)\n",
-          n, r + 1, d, f.convergence.last_qdot, f.convergence.steps);
-      printFlowSpeeds(euler, [&](const Params<double>& p) {
-        GroupResult<double> t;
-        (void)groupOptim(robot, p, ws, s.q0[r], agreed, obstacles, t);
-        return t.convergence.last_qdot;
-      });
+      GroupResult<double> e;
+      tallyLanding(
+          "GroupOptim", n, r, euler,
+          [&](const Params<double>& p, GroupResult<double>& out) {
+            return groupOptim(robot, p, ws, s.q0[r], agreed, obstacles, out);
+          },
+          [](const GroupResult<double>& res) { return res.q_d; }, group, e);
     }
     ++n;
   }
-  std::printf("LocalOptim: %d of %d within 1e-8 rad (early exit within 1e-6: %d)\n", within[0],
-              compared[0], early_within[0]);
-  std::printf("GroupOptim: %d of %d within 1e-8 rad (early exit within 1e-6: %d)\n", within[1],
-              compared[1], early_within[1]);
+  std::printf("LocalOptim: %d of %d within 1e-8 rad (early exit within 1e-6: %d)\n", local.within,
+              local.compared, local.early_within);
+  std::printf("GroupOptim: %d of %d within 1e-8 rad (early exit within 1e-6: %d)\n", group.within,
+              group.compared, group.early_within);
 }
 
 }  // namespace
