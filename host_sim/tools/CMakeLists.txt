@@ -19,3 +19,5 @@ target_link_libraries(coop_team_scenarios INTERFACE coop::planner)
 add_executable(coop-convergence coop_convergence.cpp)
 target_link_libraries(coop-convergence PRIVATE coop::cli coop::planner coop::settings
                                                coop_team_scenarios)
+# The bench's parameter sets (header only): the early exit at the peers' accuracy.
+target_include_directories(coop-convergence PRIVATE ${PROJECT_SOURCE_DIR}/host_sim/bench)

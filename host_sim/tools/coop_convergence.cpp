@@ -19,6 +19,7 @@
 #include <cstring>
 #include <vector>
 
+#include "bench_params.hpp"
 #include "coop/cli/cli.hpp"
 #include "coop/planner.hpp"
 #include "random_team_scenarios.hpp"
@@ -258,14 +259,21 @@ void solverTable(const char* title, const std::vector<Scenario>& scenarios) {
 // |qdot| of the Euler flow from the same start after T seconds (`euler`'s law).
 template <typename Solve>
 void printFlowSpeeds(const Params<double>& euler, Solve&& solve) {
+  const char* separator = "";
   std::printf("      Euler flow |qdot| at");
   for (const double T : {0.5, 1.0, 2.0, 3.0, 5.0, 10.0}) {
     Params<double> p = euler;
     p.T_itr = T;
     p.early_exit_qdot = 0.0;
-    std::printf(" %g s: %.2g%s", T, solve(p), T < 10.0 ? "," : "\n");
+    std::printf("%s %g s: %.2g", separator, T, solve(p));
+    separator = ",";
   }
+  std::printf("\n");
 }
+
+// The accuracy the bench's peers are held to [rad]: where the early exit
+// (bench::fastEarlyExitParams) must land.
+constexpr double kPeerAccuracy = 1e-6;
 
 // How many of one problem's results land where the Euler run settles.
 struct Landing {
@@ -281,22 +289,18 @@ struct Landing {
 template <typename Result, typename Solve, typename Joints>
 void tallyLanding(const char* name, int n, int r, const Params<double>& euler, Solve&& solve,
                   Joints&& joints, Landing& tally, Result& e) {
-  constexpr double kConverged = 1e-9;
-  constexpr double kAgreement = 1e-8;
-  Params<double> early;
-  early.early_exit_qdot = 1e-7;
   Result f, x;
-  if (solve(Params<double>(), f) != Status::kOk || solve(early, x) != Status::kOk ||
-      solve(euler, e) != Status::kOk) {
+  if (solve(bench::fastParams(), f) != Status::kOk ||
+      solve(bench::fastEarlyExitParams(), x) != Status::kOk || solve(euler, e) != Status::kOk) {
     std::fprintf(stderr, "%s failed on random scenario %d\n", name, n);
     std::exit(1);
   }
-  if (e.convergence.last_qdot >= kConverged) return;
+  if (e.convergence.last_qdot >= tools::kSettled) return;
   ++tally.compared;
   const double d = maxAbs(joints(f), joints(e));
-  tally.within += d < kAgreement ? 1 : 0;
-  tally.early_within += maxAbs(joints(x), joints(e)) < 1e-6 ? 1 : 0;
-  if (d < kAgreement) return;
+  tally.within += d < tools::kLanded ? 1 : 0;
+  tally.early_within += maxAbs(joints(x), joints(e)) < kPeerAccuracy ? 1 : 0;
+  if (d < tools::kLanded) return;
   std::printf("  %s, scenario %d robot %d: %.3g rad off (fast: |qdot| %.2g, %d iterations)\n", name,
               n, r + 1, d, f.convergence.last_qdot, f.convergence.steps);
   printFlowSpeeds(euler, [&](const Params<double>& p) {
@@ -307,10 +311,7 @@ void tallyLanding(const char* name, int n, int r, const Params<double>& euler, S
 }
 
 void basinTable(const char* title, const std::vector<Scenario>& scenarios) {
-  Params<double> euler;
-  euler.solver = Solver::kEuler;
-  euler.T_itr = 200.0;
-  euler.early_exit_qdot = 1e-10;
+  const Params<double> euler = tools::longEulerParams();
   PlannerWorkspace<double> ws;
   Landing local;
   Landing group;

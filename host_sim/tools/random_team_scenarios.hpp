@@ -62,4 +62,18 @@ inline std::vector<TeamScenario> randomTeamScenarios(int count, unsigned seed) {
   return out;
 }
 
+/// Where "the Euler loop from the same start settles": the default (smooth
+/// law) with the Euler solver run for up to 200 s, stopping at |qdot| <
+/// 1e-10. Its result counts as settled when its last |qdot| < kSettled, and
+/// a fast result lands there when within kLanded rad (max over joints).
+inline Params<double> longEulerParams() {
+  Params<double> p;
+  p.solver = Solver::kEuler;
+  p.T_itr = 200.0;
+  p.early_exit_qdot = 1e-10;
+  return p;
+}
+inline constexpr double kSettled = 1e-9;
+inline constexpr double kLanded = 1e-8;
+
 }  // namespace coop::tools

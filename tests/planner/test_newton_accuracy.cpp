@@ -18,22 +18,10 @@ namespace {
 
 using tools::TeamScenario;
 
-Params<double> smooth(Solver solver) {
-  Params<double> p;
-  p.obstacle_law = ObstacleLaw::kSmooth;
-  p.solver = solver;
-  return p;
-}
-
-Params<double> longEuler() {
-  Params<double> p = smooth(Solver::kEuler);
-  p.T_itr = 200.0;
-  p.early_exit_qdot = 1e-10;
-  return p;
-}
-
-constexpr double kConverged = 1e-9;
-constexpr double kAgreement = 1e-8;
+// The long Euler run and the two thresholds are the generator's
+// (tools::longEulerParams, kSettled, kLanded), shared with coop-convergence.
+constexpr double kConverged = tools::kSettled;
+constexpr double kAgreement = tools::kLanded;
 
 void printCounts(const char* what, std::vector<int> counts) {
   std::sort(counts.begin(), counts.end());
@@ -45,8 +33,8 @@ void printCounts(const char* what, std::vector<int> counts) {
 
 TEST(NewtonAccuracy, LocalAndGroupOptimLandWhereTheLongEulerRunSettles) {
   const std::vector<TeamScenario> scenarios = tools::randomTeamScenarios(100, 1);
-  const Params<double> fast = smooth(Solver::kFast);
-  const Params<double> euler = longEuler();
+  const Params<double> fast;  // the default: the smooth law, the fast solver
+  const Params<double> euler = tools::longEulerParams();
   PlannerWorkspace<double> ws;
   int local_compared = 0;
   int local_off = 0;

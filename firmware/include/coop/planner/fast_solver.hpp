@@ -132,6 +132,25 @@ auto limitPotential(const Eigen::ArrayBase<Derived>& u) {
       .eval();
 }
 
+/// Distance from an obstacle (a point, or a line through it with unit
+/// direction u; u = 0 for a point) of the points at r = point - obstacle,
+/// elementwise: Array is the type of rx, ry, rz; U that of the direction
+/// components (an Array of the same size, or a scalar for one obstacle).
+/// Forced inline: out of line, GCC's call cost 1.5 % of the fixed LocalOptim.
+template <typename Array, typename R, typename U>
+[[gnu::always_inline]] inline Array distanceFromObstacle(const R& rx_in, const R& ry_in,
+                                                         const R& rz_in, const U& ux, const U& uy,
+                                                         const U& uz) {
+  const Array rx = rx_in;
+  const Array ry = ry_in;
+  const Array rz = rz_in;
+  const Array along = rx * ux + ry * uy + rz * uz;
+  const Array dx = rx - along * ux;
+  const Array dy = ry - along * uy;
+  const Array dz = rz - along * uz;
+  return (dx * dx + dy * dy + dz * dz).sqrt();
+}
+
 /// Sum over the POIs from first_poi on and the obstacle slots of in_use *
 /// smoothObstaclePotential(distance) at the POIs in ws: P's obstacle term
 /// without its weight.
@@ -161,14 +180,8 @@ Scalar obstaclePotential(const Params<Scalar, Model>& pe, const PlannerWorkspace
     }
     PoiArray per_poi = PoiArray::Zero();
     for (int n = 0; n < ws.visited_slots; ++n) {
-      const PoiArray rx = px - ws.ox(n);
-      const PoiArray ry = py - ws.oy(n);
-      const PoiArray rz = pz - ws.oz(n);
-      const PoiArray along = rx * ws.ux(n) + ry * ws.uy(n) + rz * ws.uz(n);
-      const PoiArray dx = rx - along * ws.ux(n);
-      const PoiArray dy = ry - along * ws.uy(n);
-      const PoiArray dz = rz - along * ws.uz(n);
-      const PoiArray r = (dx * dx + dy * dy + dz * dz).sqrt();
+      const PoiArray r = distanceFromObstacle<PoiArray>(px - ws.ox(n), py - ws.oy(n), pz - ws.oz(n),
+                                                        ws.ux(n), ws.uy(n), ws.uz(n));
       per_poi += ws.in_use(n) * smoothObstaclePotential(r, pe.r_obs, pe.obstacle_band);
     }
     for (int j = first_poi; j < kPoiCount; ++j) obs += per_poi(j);
@@ -178,14 +191,8 @@ Scalar obstaclePotential(const Params<Scalar, Model>& pe, const PlannerWorkspace
   using SlotArray = typename PlannerWorkspace<Scalar, Model>::SlotArray;
   for (int j = first_poi; j < kPoiCount; ++j) {
     const Vec3<Scalar> x = poiAt(ws, j);
-    const SlotArray rx = x.x() - ws.ox;
-    const SlotArray ry = x.y() - ws.oy;
-    const SlotArray rz = x.z() - ws.oz;
-    const SlotArray along = rx * ws.ux + ry * ws.uy + rz * ws.uz;
-    const SlotArray dx = rx - along * ws.ux;
-    const SlotArray dy = ry - along * ws.uy;
-    const SlotArray dz = rz - along * ws.uz;
-    const SlotArray r = (dx * dx + dy * dy + dz * dz).sqrt();
+    const SlotArray r = distanceFromObstacle<SlotArray>(x.x() - ws.ox, x.y() - ws.oy, x.z() - ws.oz,
+                                                        ws.ux, ws.uy, ws.uz);
     obs += (ws.in_use * smoothObstaclePotential(r, pe.r_obs, pe.obstacle_band)).sum();
   }
   return obs;
