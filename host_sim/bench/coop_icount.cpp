@@ -1,11 +1,14 @@
-// coop-icount SCENARIO local|group [float|double] [fast|early]: one planner call
+// coop-icount SCENARIO local|group [float|double] [fast|early [ITERATIONS]]: one planner call
 // in a noinline wrapper, for `valgrind --tool=callgrind
 // --toggle-collect=coopIcountCall` (tests/bench/icount.cmake,
 // run_comparison.sh). Without a fourth argument: the paper preset
 // (paperParams(), the paper's law and Euler loop); `fast`: the default (the
 // smooth law with the Newton solver, every iteration); `early`: the default
-// with the bench's early exit (bench_params.hpp). Prints the status.
+// with the bench's early exit (bench_params.hpp); ITERATIONS sets their
+// iteration cap (Params::fast_iterations; default 30), to measure what one
+// iteration of the fixed work costs. Prints the status.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -40,10 +43,11 @@ enum class Preset { kPaper, kFast, kEarlyExit };
 /// in double only): paperParams(), Params{} (fastParams) and Params{} with
 /// the bench's early exit (fastEarlyExitParams).
 template <typename Scalar>
-coop::Params<Scalar> presetParams(Preset preset) {
+coop::Params<Scalar> presetParams(Preset preset, int iterations) {
   if (preset == Preset::kPaper) return coop::paperParams<Scalar>();
   coop::Params<Scalar> p;
   if (preset == Preset::kEarlyExit) p.early_exit_qdot = Scalar(coop::bench::kFastEarlyExit);
+  if (iterations > 0) p.fast_iterations = iterations;
   return p;
 }
 
@@ -60,7 +64,8 @@ int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(
         stderr,
-        "usage: coop-icount SCENARIO local|group [float|double] [fast|early]\n       scenarios:");
+        "usage: coop-icount SCENARIO local|group [float|double] [fast|early [ITERATIONS]]\n"
+        "       scenarios:");
     for (const auto& s : coop::bench::icountScenarios())
       std::fprintf(stderr, " %s", s.name.c_str());
     std::fprintf(stderr, "\n");
@@ -81,6 +86,21 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "coop-icount: unknown preset %s (fast or early)\n", argv[4]);
     return 2;
   }
+  int iterations = 0;  // the preset's own cap
+  if (argc > 5) {
+    char* end = nullptr;
+    const long n = std::strtol(argv[5], &end, 10);
+    if (preset == Preset::kPaper || end == argv[5] || *end != '\0' || n < 1 || n > 1000) {
+      std::fprintf(stderr, "coop-icount: ITERATIONS must be 1 to 1000, after fast or early (got %s)\n",
+                   argv[5]);
+      return 2;
+    }
+    iterations = int(n);
+  }
+  if (argc > 6) {
+    std::fprintf(stderr, "coop-icount: unexpected argument %s\n", argv[6]);
+    return 2;
+  }
   for (const auto& s : coop::bench::icountScenarios()) {
     if (s.name != argv[1]) continue;
     int st = 0;
@@ -89,13 +109,13 @@ int main(int argc, char** argv) {
       static Call<float> c;
       c.s = &sf;
       c.is_group = group;
-      c.params = presetParams<float>(preset);
+      c.params = presetParams<float>(preset, iterations);
       st = coopIcountCall(&c, 1);
     } else {
       static Call<double> c;
       c.s = &s;
       c.is_group = group;
-      c.params = presetParams<double>(preset);
+      c.params = presetParams<double>(preset, iterations);
       st = coopIcountCall(&c, 0);
     }
     std::printf("%s %s: status %d\n", argv[1], argv[2], st);

@@ -152,8 +152,13 @@ if rand:
              f"|qdot| >= 1e-9 after 480 s, or damped). Per solver over the usable ones: the median of the "
              f"per-scenario times, of the per-scenario ratios, of the evaluations (reached runs only) and of "
              f"the distances at stop; 'beyond limits' is the maximum.\n")
-    L.append("| solver | problem | median per call [us] | median ratio to coop default | median ratio to coop early exit | median ratio to coop paper preset | median evaluations to 1e-6 | reached 1e-6 | median distance at stop [rad] | max beyond limits [rad] |")
-    L.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    L.append("'where both reached' is the median ratio to coop's early exit over the scenarios where "
+             "this solver and coop's early exit both reached 1e-6 of the reference (how many, in brackets): "
+             "the ratio at equal accuracy; the column before it also counts the runs that stopped elsewhere.\n")
+    L.append("| solver | problem | median per call [us] | median ratio to coop default | median ratio to coop early exit | where both reached | median ratio to coop paper preset | median evaluations to 1e-6 | reached 1e-6 | median distance at stop [rad] | max beyond limits [rad] |")
+    L.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    def exit_reached(s, kind):
+        return any(r["reached"] for r in rows_of(s) if r["key"] == f"coop_fastexit_{kind}")
     order = []
     for s in rand:
         for r in rows_of(s):
@@ -165,12 +170,15 @@ if rand:
         rf = [t / coop_time(s, kind, "fast") for (s, r), t in zip(rs, times) if t and coop_time(s, kind, "fast")]
         rx = [t / coop_time(s, kind, "fastexit") for (s, r), t in zip(rs, times) if t and coop_time(s, kind, "fastexit")]
         rd = [t / coop_time(s, kind, "paper") for (s, r), t in zip(rs, times) if t and coop_time(s, kind, "paper")]
+        rb = [t / coop_time(s, kind, "fastexit") for (s, r), t in zip(rs, times)
+              if t and coop_time(s, kind, "fastexit") and r["reached"] and exit_reached(s, kind)]
         evs = [r["evaluations"] for s, r in rs if r["coop"] or r["reached"]]
         reached = sum(1 for s, r in rs if r["reached"])
         coop = rs[0][1]["coop"]
         mr = median_of(rf); mx = median_of(rx); md = median_of(rd)
         L.append(f"| {label} | {problem(kind)} | {fmt(median_of([t for t in times if t]))} | "
                  f"{'n/a' if mr is None else f'{mr:.1f}x'} | {'n/a' if mx is None else f'{mx:.1f}x'} | "
+                 f"{'n/a' if not rb else f'{median_of(rb):.1f}x ({len(rb)})'} | "
                  f"{'n/a' if md is None else f'{md:.1f}x'} | "
                  f"{'n/a' if not evs else f'{median_of(evs):.0f}'} | {reached} of {len(rs)} | "
                  f"{e(median_of([r['at_stop'] for s, r in rs]))} | {'' if coop else e(max(r['limit_excess'] for s, r in rs))} |")

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 #include "bench_params.hpp"
@@ -275,11 +276,18 @@ void printFlowSpeeds(const Params<double>& euler, Solve&& solve) {
 // (bench::fastEarlyExitParams) must land.
 constexpr double kPeerAccuracy = 1e-6;
 
+// Smaller iteration caps (Params::fast_iterations) than the default's, to
+// show what the fixed work would need: the fixed worst case grows by one
+// iteration's work per unit of cap (CONVERGENCE.md (j)).
+constexpr int kSweptCaps[] = {2, 3, 4, 6, 8, 10, 12, 15, 20, 25};
+constexpr int kSweptCapCount = int(sizeof(kSweptCaps) / sizeof(kSweptCaps[0]));
+
 // How many of one problem's results land where the Euler run settles.
 struct Landing {
   int compared = 0;
   int within = 0;
   int early_within = 0;
+  int within_at_cap[kSweptCapCount] = {};  ///< the default with kSweptCaps[i] iterations
 };
 
 // One robot's problem (`name`, solved by `solve(params, result)`) with the
@@ -299,6 +307,14 @@ void tallyLanding(const char* name, int n, int r, const Params<double>& euler, S
   ++tally.compared;
   const double d = maxAbs(joints(f), joints(e));
   tally.within += d < tools::kLanded ? 1 : 0;
+  for (int i = 0; i < kSweptCapCount; ++i) {
+    Params<double> capped = bench::fastParams();
+    capped.fast_iterations = kSweptCaps[i];
+    Result c;
+    const bool landed =
+        solve(capped, c) == Status::kOk && maxAbs(joints(c), joints(e)) < tools::kLanded;
+    tally.within_at_cap[i] += landed ? 1 : 0;
+  }
   tally.early_within += maxAbs(joints(x), joints(e)) < kPeerAccuracy ? 1 : 0;
   if (d < tools::kLanded) return;
   std::printf("  %s, scenario %d robot %d: %.3g rad off (fast: |qdot| %.2g, %d iterations)\n", name,
@@ -351,6 +367,17 @@ void basinTable(const char* title, const std::vector<Scenario>& scenarios) {
               local.compared, local.early_within);
   std::printf("GroupOptim: %d of %d within 1e-8 rad (early exit within 1e-6: %d)\n", group.within,
               group.compared, group.early_within);
+  std::printf("Within 1e-8 rad with a smaller iteration cap (fast_iterations; default %d):\n",
+              bench::fastParams().fast_iterations);
+  std::printf("%-10s", "cap");
+  for (const int cap : kSweptCaps) std::printf(" | %5d", cap);
+  std::printf("\n");
+  for (const auto& [name, tally] : {std::pair<const char*, const Landing&>{"LocalOptim", local},
+                                    std::pair<const char*, const Landing&>{"GroupOptim", group}}) {
+    std::printf("%-10s", name);
+    for (const int count : tally.within_at_cap) std::printf(" | %5d", count);
+    std::printf("   (of %d)\n", tally.compared);
+  }
 }
 
 }  // namespace

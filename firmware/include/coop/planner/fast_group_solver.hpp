@@ -89,8 +89,10 @@ template <typename Scalar>
 inline constexpr Scalar kFastGroupApproachDt = Scalar(0.05);
 /// Newton iterations along the constraint: at most this many (and at most
 /// params.fast_iterations). Measured: at most 8 until stationary on 200
-/// random robots and 6 on the 12 paper cases (CONVERGENCE.md); 1.5x that.
-inline constexpr int kFastGroupIterations = 12;
+/// random robots and 6 on the 12 paper cases (CONVERGENCE.md (c)); with the
+/// polish after them, 6 land every one of 2,200 random robots where the
+/// default lands (4 miss 3 of them: CONVERGENCE.md (j)). 8 covers both.
+inline constexpr int kFastGroupIterations = 8;
 /// Gauss-Newton steps from there onto the constraint before the first iteration.
 inline constexpr int kFastGroupProjections = 6;
 /// Gauss-Newton steps that put every trial point back onto the constraint.
@@ -494,15 +496,17 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
       restoreConstraint(robot, ws, b_T_obj_d, kFastGroupProjections, q) || result.clamped;
   Scalar P = potential(robot, pe, ws, q, b_T_obj_d, kGroupFirstPoi, false);
 
-  for (int it = 0; it < newton_iterations; ++it) {
-    if (!fastGroupIteration(robot, pe, params, ws, b_T_obj_d, result, q, P)) break;
+  bool stopped_at_minimum = false;
+  for (int it = 0; it < newton_iterations && !stopped_at_minimum; ++it) {
+    stopped_at_minimum = !fastGroupIteration(robot, pe, params, ws, b_T_obj_d, result, q, P);
   }
 
   // Step 4, the polish on Alg. 2's own step with the original parameters:
   // from the damped approach's end to the loop's damped fixed point, or from
   // the point on the curve, where qdot = 0 already unless it came out damped.
-  // An early exit skips it where the point on the curve is undamped (there
-  // the Newton phase's KKT residual is already below early_exit_qdot).
+  // An early exit skips it where the Newton phase stopped at a minimum whose
+  // KKT residual is below early_exit_qdot and that point is undamped; one
+  // that ran out of iterations is polished as without early exit.
   prepare(params, robot, w_obstacles, ws);
   if (damped_path) {
     q = q_approach;
@@ -510,7 +514,7 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     result.convergence.steps = kFastGroupPolishIterations;
   }
   Scalar mu2 = coordinatedStep(robot, params, ws, q, b_T_obj_d, true, scratch_switches).mu2;
-  const bool skip = params.early_exit_qdot > Scalar(0) && !damped_path && mu2 == Scalar(0);
+  const bool skip = stopped_at_minimum && !damped_path && mu2 == Scalar(0);
   if (!skip) {
     result.clamped =
         polishFixedPoint(robot, pe, params, ws, b_T_obj_d, kFastGroupPolishIterations, q) ||
