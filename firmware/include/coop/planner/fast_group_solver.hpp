@@ -95,8 +95,10 @@ inline constexpr Scalar kFastGroupApproachDt = Scalar(0.05);
 inline constexpr int kFastGroupIterations = 8;
 /// Gauss-Newton steps from there onto the constraint before the first iteration.
 inline constexpr int kFastGroupProjections = 6;
-/// Gauss-Newton steps that put every trial point back onto the constraint.
-inline constexpr int kFastGroupRestorations = 4;
+/// Gauss-Newton steps that put every trial point back onto the constraint
+/// (their error squares with each). Measured on 3,200 random robots: 2, 3 and
+/// 4 land every one where the others do (CONVERGENCE.md (j)).
+inline constexpr int kFastGroupRestorations = 2;
 /// Trial step fractions of the line search, increasing.
 inline constexpr int kFastGroupTrials = 4;
 template <typename Scalar>
