@@ -1,12 +1,13 @@
-// coop-icount SCENARIO local|group [float|double] [fast|early [ITERATIONS]]: one planner call
-// in a noinline wrapper, for `valgrind --tool=callgrind
+// coop-icount SCENARIO local|group [float|double] [fast|early [ITERATIONS]]:
+// one planner call in a noinline wrapper, for `valgrind --tool=callgrind
 // --toggle-collect=coopIcountCall` (tests/bench/icount.cmake,
 // run_comparison.sh). Without a fourth argument: the paper preset
 // (paperParams(), the paper's law and Euler loop); `fast`: the default (the
 // smooth law with the Newton solver, every iteration); `early`: the default
-// with the bench's early exit (bench_params.hpp); ITERATIONS sets their
-// iteration cap (Params::fast_iterations; default 30), to measure what one
-// iteration of the fixed work costs. Prints the status.
+// with the bench's early exit (bench_params.hpp). ITERATIONS sets their
+// iteration cap (Params::fast_iterations, 1 to kMaxFastIterations; default
+// 30), to measure what one iteration of the fixed work costs
+// (CONVERGENCE.md (j)). Prints the status.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -90,9 +91,11 @@ int main(int argc, char** argv) {
   if (argc > 5) {
     char* end = nullptr;
     const long n = std::strtol(argv[5], &end, 10);
-    if (preset == Preset::kPaper || end == argv[5] || *end != '\0' || n < 1 || n > 1000) {
-      std::fprintf(stderr, "coop-icount: ITERATIONS must be 1 to 1000, after fast or early (got %s)\n",
-                   argv[5]);
+    if (preset == Preset::kPaper || end == argv[5] || *end != '\0' || n < 1 ||
+        n > coop::kMaxFastIterations) {
+      std::fprintf(stderr,
+                   "coop-icount: ITERATIONS must be 1 to %d, after fast or early (got %s)\n",
+                   coop::kMaxFastIterations, argv[5]);
       return 2;
     }
     iterations = int(n);

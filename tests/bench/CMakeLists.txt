@@ -19,11 +19,11 @@ set_tests_properties(planner_instruction_count PROPERTIES TIMEOUT 600 SKIP_REGUL
 coop_add_test(bench_peers_test peers_test.cpp LIBS coop_bench_peers)
 # coop-icount's iteration cap: a bad one is refused with its message, a good
 # one runs (the cap only shortens the work).
-foreach(bad 0 abc 5x 1001)
+foreach(bad 0 abc 5x 31)
   add_test(NAME icount_rejects_iterations_${bad}
            COMMAND coop-icount paper local double fast ${bad})
   set_tests_properties(icount_rejects_iterations_${bad} PROPERTIES
-                       PASS_REGULAR_EXPRESSION "ITERATIONS must be 1 to 1000")
+                       PASS_REGULAR_EXPRESSION "ITERATIONS must be 1 to 30,")
 endforeach()
 add_test(NAME icount_accepts_iterations COMMAND coop-icount paper_obstacles local double fast 5)
 set_tests_properties(icount_accepts_iterations PROPERTIES PASS_REGULAR_EXPRESSION "status 0")

@@ -69,7 +69,8 @@
 // system and its exact Hessian at q, every trial with its restoration), and
 // the polish steps with every fraction and the Euler step evaluated. Only
 // early_exit_qdot > 0 shortens it (the iterations stop at a minimum below it,
-// and the polish is skipped where that point is undamped).
+// and the polish is skipped where they stopped there and that point is
+// undamped).
 // fast_solver_instructions.cmake counts both paths.
 // Results: convergence.steps = iterations whose start was not stationary (KKT
 // residual above fastTolerance (1 + |Theta|)), last_qdot = |qdot| of Alg. 2's
@@ -96,8 +97,9 @@ inline constexpr int kFastGroupIterations = 8;
 /// Gauss-Newton steps from there onto the constraint before the first iteration.
 inline constexpr int kFastGroupProjections = 6;
 /// Gauss-Newton steps that put every trial point back onto the constraint
-/// (their error squares with each). Measured on 3,200 random robots: 2, 3 and
-/// 4 land every one where the others do (CONVERGENCE.md (j)).
+/// (their error squares with each). Measured on 3,200 random robots: 1, 2, 3
+/// and 4 land every one where the others do (CONVERGENCE.md (j)); 2 keeps a
+/// step of margin.
 inline constexpr int kFastGroupRestorations = 2;
 /// Trial step fractions of the line search, increasing.
 inline constexpr int kFastGroupTrials = 4;
