@@ -91,8 +91,8 @@ int main(int argc, char** argv) {
   if (argc > 5) {
     char* end = nullptr;
     const long n = std::strtol(argv[5], &end, 10);
-    if (preset == Preset::kPaper || end == argv[5] || *end != '\0' || n < 1 ||
-        n > coop::kMaxFastIterations) {
+    // argv[4] is fast or early here: anything else returned above.
+    if (end == argv[5] || *end != '\0' || n < 1 || n > coop::kMaxFastIterations) {
       std::fprintf(stderr,
                    "coop-icount: ITERATIONS must be 1 to %d, after fast or early (got %s)\n",
                    coop::kMaxFastIterations, argv[5]);

@@ -168,10 +168,12 @@ if rand:
         rs = [(s, r) for s in rand for r in rows_of(s) if r["label"] == label and r["kind"] == kind]
         times = [us(f"peers/{r['key']}/{s}") for s, r in rs]
         rf = [t / coop_time(s, kind, "fast") for (s, r), t in zip(rs, times) if t and coop_time(s, kind, "fast")]
-        rx = [t / coop_time(s, kind, "fastexit") for (s, r), t in zip(rs, times) if t and coop_time(s, kind, "fastexit")]
+        # Ratios to the early exit, each with whether both reached 1e-6 there.
+        rx_both = [(t / coop_time(s, kind, "fastexit"), r["reached"] and exit_reached(s, kind))
+                   for (s, r), t in zip(rs, times) if t and coop_time(s, kind, "fastexit")]
+        rx = [x for x, both in rx_both]
+        rb = [x for x, both in rx_both if both]
         rd = [t / coop_time(s, kind, "paper") for (s, r), t in zip(rs, times) if t and coop_time(s, kind, "paper")]
-        rb = [t / coop_time(s, kind, "fastexit") for (s, r), t in zip(rs, times)
-              if t and coop_time(s, kind, "fastexit") and r["reached"] and exit_reached(s, kind)]
         evs = [r["evaluations"] for s, r in rs if r["coop"] or r["reached"]]
         reached = sum(1 for s, r in rs if r["reached"])
         coop = rs[0][1]["coop"]

@@ -17,7 +17,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <utility>
 #include <vector>
 
 #include "bench_params.hpp"
@@ -307,6 +306,7 @@ void tallyLanding(const char* name, int n, int r, const Params<double>& euler, S
   ++tally.compared;
   const double d = maxAbs(joints(f), joints(e));
   tally.within += d < tools::kLanded ? 1 : 0;
+  tally.early_within += maxAbs(joints(x), joints(e)) < kPeerAccuracy ? 1 : 0;
   for (int i = 0; i < kSweptCapCount; ++i) {
     Params<double> capped = bench::fastParams();
     capped.fast_iterations = kSweptCaps[i];
@@ -315,7 +315,6 @@ void tallyLanding(const char* name, int n, int r, const Params<double>& euler, S
         solve(capped, c) == Status::kOk && maxAbs(joints(c), joints(e)) < tools::kLanded;
     tally.within_at_cap[i] += landed ? 1 : 0;
   }
-  tally.early_within += maxAbs(joints(x), joints(e)) < kPeerAccuracy ? 1 : 0;
   if (d < tools::kLanded) return;
   std::printf("  %s, scenario %d robot %d: %.3g rad off (fast: |qdot| %.2g, %d iterations)\n", name,
               n, r + 1, d, f.convergence.last_qdot, f.convergence.steps);
@@ -372,12 +371,13 @@ void basinTable(const char* title, const std::vector<Scenario>& scenarios) {
   std::printf("%-10s", "cap");
   for (const int cap : kSweptCaps) std::printf(" | %5d", cap);
   std::printf("\n");
-  for (const auto& [name, tally] : {std::pair<const char*, const Landing&>{"LocalOptim", local},
-                                    std::pair<const char*, const Landing&>{"GroupOptim", group}}) {
+  const auto cap_row = [](const char* name, const Landing& tally) {
     std::printf("%-10s", name);
     for (const int count : tally.within_at_cap) std::printf(" | %5d", count);
     std::printf("   (of %d)\n", tally.compared);
-  }
+  };
+  cap_row("LocalOptim", local);
+  cap_row("GroupOptim", group);
 }
 
 }  // namespace

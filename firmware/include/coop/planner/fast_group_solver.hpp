@@ -91,7 +91,7 @@ inline constexpr Scalar kFastGroupApproachDt = Scalar(0.05);
 /// Newton iterations along the constraint: at most this many (and at most
 /// params.fast_iterations). Measured: at most 8 until stationary on 200
 /// random robots and 6 on the 12 paper cases (CONVERGENCE.md (c)); with the
-/// polish after them, 6 land every one of 2,200 random robots where the
+/// polish after them, 6 land every one of 3,200 random robots where the
 /// default lands (4 miss 3 of them: CONVERGENCE.md (j)). 8 covers both.
 inline constexpr int kFastGroupIterations = 8;
 /// Gauss-Newton steps from there onto the constraint before the first iteration.
