@@ -35,8 +35,10 @@
 //     each restored onto the curve and its P evaluated; the longest trial that
 //     decreases P enough (Armijo) is taken, but only while P has been falling
 //     along the trials seen so far: a rise between two trials marks a hump of
-//     P on the curve, beyond which the Euler flow would not go. Where the
-//     predicted decrease is below P's rounding (|g s| < 100 x 16 eps |P|),
+//     P on the curve, beyond which the Euler flow would not go. A Newton
+//     step inside the trust region on positive curvature (the minimum of P's
+//     quadratic model) is taken in full wherever that decreases P enough.
+//     Where the predicted decrease is below P's rounding (|g s| < 100 x 16 eps |P|),
 //     the full Newton step is taken instead (it is then far too short to
 //     pass a hump), so the last digits come from the slope, not from P.
 // So every accepted iterate is on the curve and P only decreases along them
@@ -68,9 +70,10 @@
 // kFastGroupIterations) iterations that each evaluate the same terms (the
 // system and its exact Hessian at q, every trial with its restoration), and
 // the polish steps with every fraction and the Euler step evaluated. Only
-// early_exit_qdot > 0 shortens it (the iterations stop at a minimum below it,
-// and the polish is skipped where they stopped there and that point is
-// undamped).
+// early_exit_qdot > 0 shortens it (the approach takes the same time in
+// kFastGroupShortApproachSteps longer steps where that ends undamped, the
+// iterations stop at a minimum below it, and the polish is skipped where they
+// stopped there and that point is undamped).
 // fast_solver_instructions.cmake counts both paths.
 // Results: convergence.steps = iterations whose start was not stationary (KKT
 // residual above fastTolerance (1 + |Theta|)), last_qdot = |qdot| of Alg. 2's
@@ -88,6 +91,17 @@ namespace coop::detail {
 inline constexpr int kFastGroupApproachSteps = 20;
 template <typename Scalar>
 inline constexpr Scalar kFastGroupApproachDt = Scalar(0.05);
+/// With early exit, the approach first takes the same 1 s of the flow in
+/// kFastGroupShortApproachSteps steps (K_trp dt = 0.6 for the paper's gains:
+/// x~ shrinks to 1 %). Measured: on 3,200 random robots (seeds 1, 11-13) the
+/// early exit then lands within 1e-6 rad of the Euler point wherever the
+/// default lands within 1e-8 (CONVERGENCE.md (k)). Where it ends damped the
+/// full approach runs instead: the polish needs its finer end to reach the
+/// damped fixed point in kFastGroupPolishIterations (10 steps of 0.1 s miss
+/// one of test_fast_solver's damped starts by 1.4e-6 rad, section (i)).
+inline constexpr int kFastGroupShortApproachSteps = 5;
+template <typename Scalar>
+inline constexpr Scalar kFastGroupShortApproachDt = Scalar(0.2);
 /// Newton iterations along the constraint: at most this many (and at most
 /// params.fast_iterations). Measured: at most 8 until stationary on 200
 /// random robots and 6 on the 12 paper cases (CONVERGENCE.md (c)); with the
@@ -434,25 +448,53 @@ COOP_PLANNER_NOINLINE bool fastGroupIteration(const RobotSetup<Scalar>& robot,
 
   const Scalar slack = Scalar(16) * eps * std::max(Scalar(1), std::abs(P));
   const bool resolved = std::abs(slope * s) > Scalar(100) * slack;
-  Scalar previous = P;
-  bool falling = true;
+  // The trial at `alpha` of the step, restored onto the curve, and its P.
+  const auto evaluateTrial = [&](Scalar alpha, Joints& trial, bool& clamped) {
+    const Joints free = q + (alpha * s) * z;
+    trial = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+    clamped = (trial - free).cwiseAbs().maxCoeff() > Scalar(0);
+    clamped = restoreConstraint(robot, ws, b_T_obj_d, kFastGroupRestorations, trial) || clamped;
+    return potential(robot, pe, ws, trial, b_T_obj_d, kGroupFirstPoi, false);
+  };
+  const auto armijo = [&](Scalar alpha, Scalar Pt) {
+    return Pt <= P + Scalar(1e-4) * alpha * s * slope + slack;
+  };
+  // A Newton step inside the trust region on positive curvature is the
+  // minimum of P's quadratic model along the curve: where the full step
+  // decreases P enough, it is taken whatever the shorter trials show.
+  // Measured: on 3,200 random robots (seeds 1, 11-13) the same landings as
+  // with the walk alone (CONVERGENCE.md (k)). The early exit evaluates that
+  // trial first and the others only where it fails; the fixed work evaluates
+  // them all in order; both take the same trial.
+  const bool model_step = curvature > Scalar(0) && std::abs(newton) <= s_max;
   Joints next = q;
   Scalar next_P = P;
   bool next_clamped = false;
-  for (int k = 0; k < kFastGroupTrials; ++k) {
+  bool decided = false;
+  if (model_step && !ws.fixed_work) {
+    Joints trial;
+    bool clamped = false;
+    const Scalar Pt = evaluateTrial(Scalar(1), trial, clamped);
+    decided = trial.allFinite() && std::isfinite(Pt) && (armijo(Scalar(1), Pt) || !resolved);
+    next = decided ? trial : next;
+    next_P = decided ? Pt : next_P;
+    next_clamped = decided ? clamped : next_clamped;
+  }
+  Scalar previous = P;
+  bool falling = true;
+  for (int k = 0; k < kFastGroupTrials && !decided; ++k) {
     const Scalar alpha = fastGroupFraction<Scalar>(k);
-    const Joints free = q + (alpha * s) * z;
-    Joints trial = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
-    bool clamped = (trial - free).cwiseAbs().maxCoeff() > Scalar(0);
-    clamped = restoreConstraint(robot, ws, b_T_obj_d, kFastGroupRestorations, trial) || clamped;
-    const Scalar Pt = potential(robot, pe, ws, trial, b_T_obj_d, kGroupFirstPoi, false);
+    Joints trial;
+    bool clamped = false;
+    const Scalar Pt = evaluateTrial(alpha, trial, clamped);
     falling = falling && std::isfinite(Pt) && Pt <= previous + slack;
     // Near the minimum the decrease s * slope / 2 drowns in P's rounding:
     // there the full Newton step is taken (it is too short to pass a hump).
-    const bool newton_step = k + 1 == kFastGroupTrials && curvature > Scalar(0);
-    const bool ok =
-        trial.allFinite() && ((falling && Pt <= P + Scalar(1e-4) * alpha * s * slope + slack) ||
-                              (newton_step && !resolved));
+    const bool last = k + 1 == kFastGroupTrials;
+    const bool newton_step = last && curvature > Scalar(0);
+    const bool model_descends = last && model_step && std::isfinite(Pt) && armijo(alpha, Pt);
+    const bool ok = trial.allFinite() && ((falling && armijo(alpha, Pt)) ||
+                                          (newton_step && !resolved) || model_descends);
     next = ok ? trial : next;
     next_P = ok ? Pt : next_P;
     next_clamped = ok ? clamped : next_clamped;
@@ -482,11 +524,24 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   // The approach: Alg. 2's own flow, in coarse steps, until it is close to the
   // constraint (x~ shrinks by (1 - K_trp dt)^n: to 4 % for the paper's gains).
   prepare(params, robot, w_obstacles, ws);
-  Scalar approach_mu2 = Scalar(0);
-  for (int k = 0; k < kFastGroupApproachSteps; ++k) {
-    approach_mu2 =
-        coordinatedStep(robot, params, ws, q, b_T_obj_d, k == 0, result.convergence.switches).mu2;
-    result.clamped = integrateClamped(ws, kFastGroupApproachDt<Scalar>, q) || result.clamped;
+  const auto approach = [&](int steps, Scalar dt) {
+    Scalar mu2 = Scalar(0);
+    for (int k = 0; k < steps; ++k) {
+      mu2 =
+          coordinatedStep(robot, params, ws, q, b_T_obj_d, k == 0, result.convergence.switches).mu2;
+      result.clamped = integrateClamped(ws, dt, q) || result.clamped;
+    }
+    return mu2;
+  };
+  const bool short_approach = params.early_exit_qdot > Scalar(0);
+  Scalar approach_mu2 =
+      short_approach ? approach(kFastGroupShortApproachSteps, kFastGroupShortApproachDt<Scalar>)
+                     : approach(kFastGroupApproachSteps, kFastGroupApproachDt<Scalar>);
+  if (short_approach && approach_mu2 > Scalar(0)) {  // damped: the full approach after all
+    q = q_now.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+    result.clamped = false;
+    result.convergence.switches = 0;
+    approach_mu2 = approach(kFastGroupApproachSteps, kFastGroupApproachDt<Scalar>);
   }
   // Damped where the approach ends: the fixed point is off the curve, where
   // steps 1-3 do not go, so the polish starts from the approach's end instead.
