@@ -515,15 +515,14 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
                       GroupResult<Scalar, Model>& out) {
   using Joints = JointVector<Scalar, Model>;
   const Params<Scalar, Model> pe = gainWeightedParams(params);
-  prepare(pe, robot, w_obstacles, ws);
   const Transform<Scalar> b_T_obj_d = robot.w_T_b.inverse() * w_T_obj_d;
   GroupResult<Scalar, Model> result;
   int scratch_switches = 0;
 
-  Joints q = q_now.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
   // The approach: Alg. 2's own flow, in coarse steps, until it is close to the
   // constraint (x~ shrinks by (1 - K_trp dt)^n: to 4 % for the paper's gains).
   prepare(params, robot, w_obstacles, ws);
+  Joints q = q_now.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
   const auto approach = [&](int steps, Scalar dt) {
     Scalar mu2 = Scalar(0);
     for (int k = 0; k < steps; ++k) {
