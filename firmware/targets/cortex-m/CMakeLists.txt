@@ -119,9 +119,9 @@ coop_add_memory_test(coop_planner_image 16384 65536)
 # README's figures for that target). The ceiling holds the cycle to 2 % above
 # the largest measured cycle of the default planner (2026-12-22 08:20;
 # Panda: M7 4.52 M, M4F 6.39 M instructions; iiwa 14: M7 4.50 M, M4F
-# 6.35 M; the five scenarios within 0.38 %): GCC's inlining across the image is fragile, and an unrelated
-# header change once added 9 % to the M7 cycle unnoticed. Lower it with the
-# README when the cycle gets cheaper.
+# 6.35 M; the five scenarios within 0.38 %): GCC's inlining across the
+# image is fragile, and an unrelated header change once added 9 % to the M7
+# cycle unnoticed. Lower it with the README when the cycle gets cheaper.
 if(COOP_MODEL STREQUAL "iiwa14")
   if(COOP_TARGET_SCALAR STREQUAL "float")
     set(cycle_ceiling 6479000)

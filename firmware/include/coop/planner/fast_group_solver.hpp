@@ -463,10 +463,17 @@ COOP_PLANNER_NOINLINE bool fastGroupIteration(const RobotSetup<Scalar>& robot,
   // minimum of P's quadratic model along the curve: where the full step
   // decreases P enough, it is taken whatever the shorter trials show.
   // Measured: on 3,200 random robots (seeds 1, 11-13) the same landings as
-  // with the walk alone (CONVERGENCE.md (k)). The early exit evaluates that
-  // trial first and the others only where it fails; the fixed work evaluates
-  // them all in order; both take the same trial.
+  // with the walk alone (CONVERGENCE.md (k)). Near the minimum the decrease
+  // s * slope / 2 drowns in P's rounding: there the full Newton step is taken
+  // (it is too short to pass a hump). fullStepTaken says both, whatever the
+  // shorter trials showed: the early exit evaluates the full step first and
+  // the others only where it fails; the fixed work evaluates them all in
+  // order; both take the same trial.
   const bool model_step = curvature > Scalar(0) && std::abs(newton) <= s_max;
+  const auto fullStepTaken = [&](const Joints& trial, Scalar Pt) {
+    return trial.allFinite() && ((curvature > Scalar(0) && !resolved) ||
+                                 (model_step && std::isfinite(Pt) && armijo(Scalar(1), Pt)));
+  };
   Joints next = q;
   Scalar next_P = P;
   bool next_clamped = false;
@@ -475,7 +482,7 @@ COOP_PLANNER_NOINLINE bool fastGroupIteration(const RobotSetup<Scalar>& robot,
     Joints trial;
     bool clamped = false;
     const Scalar Pt = evaluateTrial(Scalar(1), trial, clamped);
-    decided = trial.allFinite() && std::isfinite(Pt) && (armijo(Scalar(1), Pt) || !resolved);
+    decided = fullStepTaken(trial, Pt);
     next = decided ? trial : next;
     next_P = decided ? Pt : next_P;
     next_clamped = decided ? clamped : next_clamped;
@@ -488,13 +495,9 @@ COOP_PLANNER_NOINLINE bool fastGroupIteration(const RobotSetup<Scalar>& robot,
     bool clamped = false;
     const Scalar Pt = evaluateTrial(alpha, trial, clamped);
     falling = falling && std::isfinite(Pt) && Pt <= previous + slack;
-    // Near the minimum the decrease s * slope / 2 drowns in P's rounding:
-    // there the full Newton step is taken (it is too short to pass a hump).
     const bool last = k + 1 == kFastGroupTrials;
-    const bool newton_step = last && curvature > Scalar(0);
-    const bool model_descends = last && model_step && std::isfinite(Pt) && armijo(alpha, Pt);
-    const bool ok = trial.allFinite() && ((falling && armijo(alpha, Pt)) ||
-                                          (newton_step && !resolved) || model_descends);
+    const bool ok =
+        (trial.allFinite() && falling && armijo(alpha, Pt)) || (last && fullStepTaken(trial, Pt));
     next = ok ? trial : next;
     next_P = ok ? Pt : next_P;
     next_clamped = ok ? clamped : next_clamped;
@@ -522,8 +525,13 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   // The approach: Alg. 2's own flow, in coarse steps, until it is close to the
   // constraint (x~ shrinks by (1 - K_trp dt)^n: to 4 % for the paper's gains).
   prepare(params, robot, w_obstacles, ws);
-  Joints q = q_now.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+  Joints q;
+  // From q_now (clamped), with the approach's tallies (clamps, weight
+  // switches) anew.
   const auto approach = [&](int steps, Scalar dt) {
+    q = q_now.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+    result.clamped = false;
+    result.convergence.switches = 0;
     Scalar mu2 = Scalar(0);
     for (int k = 0; k < steps; ++k) {
       mu2 =
@@ -537,9 +545,6 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
       short_approach ? approach(kFastGroupShortApproachSteps, kFastGroupShortApproachDt<Scalar>)
                      : approach(kFastGroupApproachSteps, kFastGroupApproachDt<Scalar>);
   if (short_approach && approach_mu2 > Scalar(0)) {  // damped: the full approach after all
-    q = q_now.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
-    result.clamped = false;
-    result.convergence.switches = 0;
     approach_mu2 = approach(kFastGroupApproachSteps, kFastGroupApproachDt<Scalar>);
   }
   // Damped where the approach ends: the fixed point is off the curve, where
