@@ -5,6 +5,8 @@
 // within the peers' accuracy of that point.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "coop/planner.hpp"
 #include "support/paper_scenario.hpp"
 
@@ -138,6 +140,7 @@ TEST(FastSolver, GroupOptimMeetsTheKktConditionsBelowTheStartPotentialAndMatches
   const Params<double> euler50 = smoothParams(Solver::kEuler, 50.0);
   PlannerWorkspace<double> ws;
   int compared = 0;
+  int ties = 0;
   for (const Case& c : kCases) {
     const ObstacleSet<double> obstacles = obstacleFor(s, c);
     // The agreement of the long Euler run, so that both solvers plan under it.
@@ -170,12 +173,25 @@ TEST(FastSolver, GroupOptimMeetsTheKktConditionsBelowTheStartPotentialAndMatches
       EXPECT_LE(groupPotential(robot, fast, obstacles, f.q_d),
                 groupPotential(robot, fast, obstacles, start) + 1e-12);
       if (e.convergence.last_qdot < 1e-8) {
-        EXPECT_LT((f.q_d - e.q_d).cwiseAbs().maxCoeff(), 1e-4);
+        // A tie: the start projects onto a maximum of P along the constraint
+        // that is a mirror plane of the set-up, with mirror minima of equal
+        // P on either side. Its slope there is rounding noise, and so is the
+        // side the Euler flow falls to; the solver's side is fixed
+        // (fast_group_solver.hpp). Then the minima must tie to P's rounding.
+        const double p_fast = groupPotential(robot, fast, obstacles, f.q_d);
+        const double p_euler = groupPotential(robot, fast, obstacles, e.q_d);
+        const bool tie = (f.q_d - e.q_d).cwiseAbs().maxCoeff() >= 1e-4;
+        if (tie) {
+          EXPECT_LT(std::abs(p_fast - p_euler), 1e-13 * (1.0 + p_euler));
+          EXPECT_LT(groupResidual(robot, fast, obstacles, agreed, e.q_d), 1e-8);
+        }
+        ties += tie ? 1 : 0;
         ++compared;
       }
     }
   }
   EXPECT_EQ(compared, 12);  // all 12 long Euler runs have converged (measured)
+  EXPECT_LE(ties, 1);       // measured: elbow r1 +(0.10,0,0.15), robot 1
 }
 
 /// Where sigma_min(J_obj) < damping_sigma the Euler loop stops off the

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "coop/planner.hpp"
@@ -196,6 +197,34 @@ TEST(GroupOptim, SigmaMinEstimateMatchesTheSvd) {
     EXPECT_GE(estimate, sigma * (1 - 1e-9));  // a Rayleigh quotient never undershoots
   }
   EXPECT_LT(worst, 1e-6);  // exact where the damping rule needs it
+}
+
+/// The early exit's shortcut: eigenvaluesExceed(G, floor) is true exactly
+/// where sigma_min(J)^2 > floor, against the SVD, at random configurations
+/// with floors on both sides of sigma_min^2 (1e-9 relative margin: rounding).
+TEST(GroupOptim, UndampedTestMatchesTheSvd) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> factor(0.5, 1.5);
+  Transform<double> grasp;
+  grasp.p = Vec3<double>(0.17, 0.0, 0.0);
+  KinematicsData<double> kin;
+  int above = 0;
+  int below = 0;
+  for (int n = 0; n < 300; ++n) {
+    const JointVector<double> q = test::randomJoints(rng);
+    forwardKinematics(kin, q);
+    Jacobian<double> J;
+    objectJacobian(kin, grasp, J);
+    const double sigma = test::smallestSingularValue(J);
+    const Mat6<double> G = J * J.transpose();
+    const double floor = factor(rng) * sigma * sigma;
+    if (std::abs(floor - sigma * sigma) < 1e-9 * G.trace()) continue;
+    const bool exceeds = sigma * sigma > floor;
+    EXPECT_EQ(detail::eigenvaluesExceed(G, floor), exceeds) << "sigma " << sigma;
+    (exceeds ? above : below) += 1;
+  }
+  EXPECT_GT(above, 100);
+  EXPECT_GT(below, 100);
 }
 
 TEST(GroupOptim, FloatAgreesWithDouble) {

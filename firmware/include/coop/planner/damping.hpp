@@ -30,7 +30,7 @@ Scalar smallestEigenvalue(const Mat6<Scalar>& G, Vec6<Scalar>& v, bool cold) {
   FixedCholesky<Scalar, 6> chol;
   chol.compute(S);
   int iterations = kSigmaWarmIterations;
-  if (cold) {
+  if (cold || v.squaredNorm() == Scalar(0)) {  // 0: no previous vector (objectDamping)
     // The inverse's largest diagonal entry marks a column close to the
     // smallest eigenvector: (G^-1)_kk = sum_i v_ik^2 / lambda_i.
     Mat6<Scalar> inv = Mat6<Scalar>::Identity();
@@ -46,6 +46,28 @@ Scalar smallestEigenvalue(const Mat6<Scalar>& G, Vec6<Scalar>& v, bool cold) {
     v /= std::max(v.norm(), std::numeric_limits<Scalar>::min());
   }
   return std::max(v.dot(G * v), Scalar(0));
+}
+
+/// True where lambda_min(G) > floor for the symmetric 6x6 G (its lower
+/// triangle): G - floor I has a Cholesky factor with positive pivots. Cheaper
+/// than smallestEigenvalue, whose Rayleigh quotient is never below
+/// lambda_min, so where this holds for floor >= sigma0^2 the rule's mu^2 is 0
+/// either way.
+template <typename Scalar>
+bool eigenvaluesExceed(const Mat6<Scalar>& G, Scalar floor) {
+  Mat6<Scalar> L;
+  for (int j = 0; j < 6; ++j) {
+    Scalar d = G(j, j) - floor;
+    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
+    if (!(d > Scalar(0))) return false;
+    L(j, j) = std::sqrt(d);
+    for (int i = j + 1; i < 6; ++i) {
+      Scalar s = G(i, j);
+      for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
+      L(i, j) = s / L(j, j);
+    }
+  }
+  return true;
 }
 
 /// mu^2 of the damping rule for a given sigma_min^2.

@@ -72,8 +72,10 @@
 // the polish steps with every fraction and the Euler step evaluated. Only
 // early_exit_qdot > 0 shortens it (the approach takes the same time in
 // kFastGroupShortApproachSteps longer steps where that ends undamped, the
-// iterations stop at a minimum below it, and the polish is skipped where they
-// stopped there and that point is undamped).
+// projections and restorations stop once settled (projectionSettled), a
+// Cholesky test spares the damping rule's inverse iteration where a step is
+// undamped (objectDamping), the iterations stop at a minimum below it, and
+// the polish is skipped where they stopped there and that point is undamped).
 // fast_solver_instructions.cmake counts both paths.
 // Results: convergence.steps = iterations whose start was not stationary (KKT
 // residual above fastTolerance (1 + |Theta|)), last_qdot = |qdot| of Alg. 2's
@@ -153,22 +155,33 @@ void factorObjectGram(const Eigen::Matrix<Scalar, 6, kDof>& J, FixedCholesky<Sca
 }
 
 /// `iterations` Gauss-Newton steps q += J^T (J J^T)^-1 x~(T_obj_d, T_obj(q)),
-/// clamped to the position limits. Returns true when a clamp engaged.
+/// clamped to the position limits; fewer where a step moves no joint by more
+/// than `settled` [rad] (0: never). Returns true when a clamp engaged.
 /// Overwrites ws.kin, ws.b_T_obj, ws.J_obj and ws.chol6.
 template <typename Scalar, typename Model>
 bool restoreConstraint(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar, Model>& ws,
                        const Transform<Scalar>& b_T_obj_d, int iterations,
-                       JointVector<Scalar, Model>& q) {
+                       JointVector<Scalar, Model>& q, Scalar settled = Scalar(0)) {
   bool clamped = false;
   for (int i = 0; i < iterations; ++i) {
     evaluateKinematics(robot, ws, q);
     const Vec6<Scalar> x = poseError(b_T_obj_d, ws.b_T_obj);
     factorObjectGram(ws.J_obj, ws.chol6);
-    const JointVector<Scalar, Model> free = q + ws.J_obj.transpose() * ws.chol6.solve(x);
+    const JointVector<Scalar, Model> step = ws.J_obj.transpose() * ws.chol6.solve(x);
+    const JointVector<Scalar, Model> free = q + step;
     q = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
     clamped = clamped || (q - free).cwiseAbs().maxCoeff() > Scalar(0);
+    if (settled > Scalar(0) && step.cwiseAbs().maxCoeff() < settled) break;
   }
   return clamped;
+}
+
+/// With early exit, the projections after the approach and the restorations
+/// of the trials stop after a step below sqrt(eps) rad: Gauss-Newton
+/// converges quadratically, so the next would move q by about eps.
+template <typename Scalar>
+Scalar projectionSettled(bool early_exit) {
+  return early_exit ? std::sqrt(std::numeric_limits<Scalar>::epsilon()) : Scalar(0);
 }
 
 /// groupResidualJacobian's terms besides H: A := C(lambda) - A (A = H on
@@ -423,12 +436,9 @@ COOP_PLANNER_NOINLINE bool fastGroupIteration(const RobotSetup<Scalar>& robot,
   Joints z;
   Vec6<Scalar> lambda;
   Scalar slope = Scalar(0);
-  {
-    // The terms at q: Theta in ws.b, J_obj, xdot = K_trp x~.
-    Eigen::Matrix<Scalar, Model::kDof + 6, 1> F;
-    (void)groupResidual(robot, pe, params, ws, q, Vec6<Scalar>::Zero().eval(), b_T_obj_d,
-                        result.convergence.switches, F);
-  }
+  // The terms at q: Theta in ws.b, J_obj, xdot = K_trp x~ (not the damping:
+  // the curve's steps do not use it).
+  (void)groupSystem(robot, pe, params, ws, q, b_T_obj_d, result.convergence.switches);
   const Scalar residual = fastGroupTangent(ws, result, z, lambda, slope);
   const Scalar curvature = fastGroupCurvature(pe, ws, q, lambda, z);
   // The early exit stops only at a minimum along the curve: at a maximum
@@ -442,18 +452,29 @@ COOP_PLANNER_NOINLINE bool fastGroupIteration(const RobotSetup<Scalar>& robot,
 
   const Scalar s_max = kFastGroupTrustRegion<Scalar> /
                        std::max(z.cwiseAbs().maxCoeff(), std::numeric_limits<Scalar>::min());
-  const Scalar downhill = slope > Scalar(0) ? -s_max : s_max;
+  const Scalar slack = Scalar(16) * eps * std::max(Scalar(1), std::abs(P));
+  // On a maximum whose slope is below P's rounding over a full step (a
+  // mirror-symmetric set-up: the start and the hump on the symmetry plane,
+  // two mirror minima of equal P) the slope's sign is rounding noise, and so
+  // is the side the Euler flow falls to. The solver then always goes towards
+  // +z (z's largest entry is positive), in both modes alike, rather than
+  // where the noise of the last projection points (measured: the paper's
+  // set-up, elbow obstacle at +(0.10, 0, 0.15), robot 1: slope 6e-17 at
+  // P = 0.64, minima 1.3 rad apart with P equal to 14 digits).
+  const bool flat = std::abs(slope) * s_max <= Scalar(100) * slack;
+  const Scalar downhill = slope > Scalar(0) && !flat ? -s_max : s_max;
   const Scalar newton = -slope / std::max(curvature, std::numeric_limits<Scalar>::min());
   const Scalar s = curvature > Scalar(0) ? std::min(std::max(newton, -s_max), s_max) : downhill;
 
-  const Scalar slack = Scalar(16) * eps * std::max(Scalar(1), std::abs(P));
   const bool resolved = std::abs(slope * s) > Scalar(100) * slack;
   // The trial at `alpha` of the step, restored onto the curve, and its P.
   const auto evaluateTrial = [&](Scalar alpha, Joints& trial, bool& clamped) {
     const Joints free = q + (alpha * s) * z;
     trial = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
     clamped = (trial - free).cwiseAbs().maxCoeff() > Scalar(0);
-    clamped = restoreConstraint(robot, ws, b_T_obj_d, kFastGroupRestorations, trial) || clamped;
+    clamped = restoreConstraint(robot, ws, b_T_obj_d, kFastGroupRestorations, trial,
+                                projectionSettled<Scalar>(!ws.fixed_work)) ||
+              clamped;
     return potential(robot, pe, ws, trial, b_T_obj_d, kGroupFirstPoi, false);
   };
   const auto armijo = [&](Scalar alpha, Scalar Pt) {
@@ -555,8 +576,9 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   const bool approach_clamped = result.clamped;
   prepare(pe, robot, w_obstacles, ws);
   const int newton_iterations = std::min(params.fast_iterations, kFastGroupIterations);
-  result.clamped =
-      restoreConstraint(robot, ws, b_T_obj_d, kFastGroupProjections, q) || result.clamped;
+  result.clamped = restoreConstraint(robot, ws, b_T_obj_d, kFastGroupProjections, q,
+                                     projectionSettled<Scalar>(short_approach)) ||
+                   result.clamped;
   Scalar P = potential(robot, pe, ws, q, b_T_obj_d, kGroupFirstPoi, false);
 
   bool stopped_at_minimum = false;

@@ -50,6 +50,7 @@
 // result) or |qdot| of the coordinated step (GroupOptim). The integrated costs
 // (PlanCosts) are those of a zero-length horizon: zero.
 
+#include "coop/planner/gain_matrices.hpp"
 #include "coop/planner/modified_newton.hpp"
 #include "coop/planner/planner_step.hpp"
 #include "coop/planner/potential_hessian.hpp"
@@ -93,12 +94,12 @@ Scalar fastTolerance() {
 template <typename Scalar, typename Model>
 Params<Scalar, Model> gainWeightedParams(const Params<Scalar, Model>& p) {
   Params<Scalar, Model> e = p;
-  e.W1 = p.W1 * p.K_trp;
+  e.W1 = gainProduct(p.W1, p.K_trp);
   e.W1 = Scalar(0.5) * (e.W1 + e.W1.transpose()).eval();
   e.K_trp.setIdentity();
   e.W_obs = ((p.W_obs * p.K_obs).trace() / Scalar(3)) * Mat3<Scalar>::Identity();
   e.K_obs.setIdentity();
-  e.W3 = p.W3 * p.K_mpb;
+  e.W3 = gainProduct(p.W3, p.K_mpb);
   e.W3 = Scalar(0.5) * (e.W3 + e.W3.transpose()).eval();
   e.K_mpb.setIdentity();
   e.W_lim = p.W_lim * p.K_lim;

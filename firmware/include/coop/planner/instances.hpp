@@ -50,7 +50,7 @@
 #define COOP_GROUP_DETAIL_INSTANCES(PREFIX, SCALAR, MODEL)                                        \
   PREFIX template bool restoreConstraint<SCALAR, MODEL>(                                          \
       const RobotSetup<SCALAR>&, PlannerWorkspace<SCALAR, MODEL>&, const Transform<SCALAR>&, int, \
-      JointVector<SCALAR, MODEL>&);                                                               \
+      JointVector<SCALAR, MODEL>&, SCALAR);                                                       \
   PREFIX template SCALAR groupResidual<SCALAR, MODEL>(                                            \
       const RobotSetup<SCALAR>&, const Params<SCALAR, MODEL>&, const Params<SCALAR, MODEL>&,      \
       PlannerWorkspace<SCALAR, MODEL>&, const JointVector<SCALAR, MODEL>&, const Vec6<SCALAR>&,   \

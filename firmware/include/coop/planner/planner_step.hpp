@@ -44,11 +44,23 @@ bool groupSystem(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p
 
 /// mu^2 of the damping rule at the current J_obj: sigma_min^2 = lambda_min(J J^T)
 /// by inverse iteration (damping.hpp), from a cold start or the previous vector.
+/// Where the work need not be fixed (ws.fixed_work), a Cholesky test first
+/// shows most steps undamped without the iteration (the same mu^2 = 0); the
+/// vector is then cleared, and the next iteration starts cold. The test is
+/// skipped on a warm step after a damped one (one is damped, near a
+/// singularity, after another).
 template <typename Scalar, typename Model>
 Scalar objectDamping(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar, Model>& ws,
                      bool cold) {
   Mat6<Scalar> G;  // only its lower triangle is written and read
   setGramLower<Scalar, Model::kDof, 6>(ws.J_obj.transpose(), G);
+  const Scalar sigma0_squared = params.damping_sigma * params.damping_sigma;
+  const Scalar rounding = Scalar(16) * std::numeric_limits<Scalar>::epsilon() * G.trace();
+  const bool after_damped = !cold && ws.sigma_vector.squaredNorm() > Scalar(0);
+  if (!ws.fixed_work && !after_damped && eigenvaluesExceed(G, sigma0_squared + rounding)) {
+    ws.sigma_vector.setZero();
+    return Scalar(0);
+  }
   G.template triangularView<Eigen::StrictlyUpper>() = G.transpose();
   return dampingMuSquared(smallestEigenvalue(G, ws.sigma_vector, cold), params.damping_sigma);
 }

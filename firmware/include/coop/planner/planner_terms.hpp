@@ -14,6 +14,7 @@
 #include <Eigen/Cholesky>
 
 #include "coop/kinematics/pose_error.hpp"
+#include "coop/planner/gain_matrices.hpp"
 #include "coop/planner/obstacle_moments.hpp"
 #include "coop/planner/params.hpp"
 #include "coop/planner/results.hpp"
@@ -44,8 +45,18 @@ template <typename Scalar, typename Model>
 void prepare(const Params<Scalar, Model>& params, const RobotSetup<Scalar>& robot,
              const ObstacleSet<Scalar, kMaxObstacles>& w_obstacles,
              PlannerWorkspace<Scalar, Model>& ws) {
-  ws.L1t = params.W1.llt().matrixU();
-  ws.Lobs_t = params.W_obs.llt().matrixU();
+  // Their Cholesky factors (validated positive definite): element-wise
+  // square roots for diagonal weights.
+  if (isDiagonal(params.W1)) {
+    ws.L1t = params.W1.diagonal().cwiseSqrt().asDiagonal();
+  } else {
+    ws.L1t = params.W1.llt().matrixU();
+  }
+  if (isDiagonal(params.W_obs)) {
+    ws.Lobs_t = params.W_obs.diagonal().cwiseSqrt().asDiagonal();
+  } else {
+    ws.Lobs_t = params.W_obs.llt().matrixU();
+  }
   // Diagonal weights (the paper's scalars) whiten by a row scaling instead of
   // a triangular product: a property of the parameters, fixed for the call.
   ws.w1_diagonal =
@@ -57,7 +68,6 @@ void prepare(const Params<Scalar, Model>& params, const RobotSetup<Scalar>& robo
   ws.Q_obs.noalias() = ws.Lobs_tK.transpose() * ws.Lobs_tK;
   const Mat3<Scalar> Q_iso = Scalar(ws.Q_obs.trace() / Scalar(3)) * Mat3<Scalar>::Identity();
   ws.q_obs_isotropic = (ws.Q_obs - Q_iso).cwiseAbs().maxCoeff() == Scalar(0);
-  ws.W3_K_mpb.noalias() = params.W3 * params.K_mpb;
   // Diagonal joint-space gains (the paper's scalars) turn three 7x7
   // matrix-vector products per step into element-wise ones.
   const auto off_diagonal = [](const auto& M) {
@@ -69,6 +79,11 @@ void prepare(const Params<Scalar, Model>& params, const RobotSetup<Scalar>& robo
       off_diagonal(params.W3) == Scalar(0) && off_diagonal(params.K_mpb) == Scalar(0);
   ws.w3_diagonal = params.W3.diagonal();
   ws.k_mpb_diagonal = params.K_mpb.diagonal();
+  if (ws.joint_terms_diagonal) {  // the same entries as the product, without it
+    ws.W3_K_mpb = (ws.w3_diagonal.cwiseProduct(ws.k_mpb_diagonal)).asDiagonal();
+  } else {
+    ws.W3_K_mpb.noalias() = params.W3 * params.K_mpb;
+  }
   for (int i = 0; i < Model::kDof; ++i) {
     ws.q_lo(i) = Scalar(Model::kQMin[static_cast<std::size_t>(i)]);
     ws.q_hi(i) = Scalar(Model::kQMax[static_cast<std::size_t>(i)]);

@@ -87,7 +87,7 @@ void addObstacleHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<S
 template <typename Scalar, typename Model>
 void addJointHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
                      const JointVector<Scalar, Model>& q, JointMatrix<Scalar, Model>& H) {
-  H += p.W3 * p.K_mpb;
+  H += ws.W3_K_mpb;  // p.W3 * p.K_mpb, from prepare
   const Scalar m = p.limit_margin;
   for (int i = 0; i < Model::kDof; ++i) {
     const Scalar u_lo = (ws.q_lo(i) + m - q(i)) / m;

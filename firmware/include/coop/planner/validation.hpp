@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "coop/kinematics/status.hpp"
+#include "coop/planner/gain_matrices.hpp"
 #include "coop/planner/obstacles.hpp"
 #include "coop/planner/params.hpp"
 #include "coop/planner/robot_setup.hpp"
@@ -40,6 +41,11 @@ template <typename Scalar, int N>
 bool isSymmetricPositiveDefinite(const Eigen::Matrix<Scalar, N, N>& W) {
   if (!W.allFinite()) return false;
   const Scalar scale = W.cwiseAbs().maxCoeff();
+  if (isDiagonal(W)) {  // the factor's diagonal is the square root of W's
+    const Eigen::Matrix<Scalar, N, 1> w = W.diagonal();
+    return w.minCoeff() > Scalar(0) &&
+           std::sqrt(w.maxCoeff()) / std::sqrt(w.minCoeff()) < Scalar(1e6);
+  }
   if ((W - W.transpose()).cwiseAbs().maxCoeff() > Scalar(1e-6) * scale) return false;
   Eigen::Matrix<Scalar, N, N> L = Eigen::Matrix<Scalar, N, N>::Zero();
   for (int j = 0; j < N; ++j) {
@@ -71,7 +77,7 @@ bool fastSolverApplies(const Params<Scalar, Model>& p) {
     const Scalar scale = std::max(Scalar(1), b.cwiseAbs().maxCoeff());
     return (a - b).cwiseAbs().maxCoeff() <= Scalar(1e-5) * scale;
   };
-  const Mat6<Scalar> C1 = p.W1 * p.K_trp;
+  const Mat6<Scalar> C1 = gainProduct(p.W1, p.K_trp);
   Mat6<Scalar> C1_expected = Mat6<Scalar>::Zero();
   C1_expected.template topLeftCorner<3, 3>() = C1.template topLeftCorner<3, 3>();
   C1_expected.template bottomRightCorner<3, 3>() =
@@ -83,7 +89,7 @@ bool fastSolverApplies(const Params<Scalar, Model>& p) {
   const Mat3<Scalar> Co = p.W_obs * p.K_obs;
   if (!close(Co, Mat3<Scalar>((Co.trace() / Scalar(3)) * Mat3<Scalar>::Identity()))) return false;
   if (!(Co.trace() > Scalar(0))) return false;
-  const Eigen::Matrix<Scalar, Model::kDof, Model::kDof> C3 = p.W3 * p.K_mpb;
+  const Eigen::Matrix<Scalar, Model::kDof, Model::kDof> C3 = gainProduct(p.W3, p.K_mpb);
   return close(C3, C3.transpose()) && isSymmetricPositiveDefinite(C3);
 }
 
