@@ -214,8 +214,15 @@ void assembleSystem(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar
   // columns of the joints after their frames, cost less this way than the
   // short per-block products that would skip them (measured: more
   // instructions on both the host and the M7).
-  addGramLower<Scalar, kRows, Model::kDof>(ws.R.template bottomRows<kRows>(), ws.A);
   ws.b += ws.lim_w.cwiseProduct(ws.lim_v);
+  // Where the work need not be fixed, GroupOptim's rows (no transport rows)
+  // add exact zeros where no obstacle reaches a POI (evaluatePoi): the same
+  // A and b without them. (LocalOptim's transport rows alone would sum in
+  // another order than with the zero rows: not the same bits.)
+  if constexpr (kFirstRow >= kTransportRows) {
+    if (!ws.fixed_work && (ws.R.template bottomRows<kRows>().array() == Scalar(0)).all()) return;
+  }
+  addGramLower<Scalar, kRows, Model::kDof>(ws.R.template bottomRows<kRows>(), ws.A);
   ws.b.noalias() +=
       ws.R.template bottomRows<kRows>().transpose() * ws.t.template bottomRows<kRows>();
 }
