@@ -436,9 +436,9 @@ COOP_PLANNER_NOINLINE bool fastGroupIteration(const RobotSetup<Scalar>& robot,
   Joints z;
   Vec6<Scalar> lambda;
   Scalar slope = Scalar(0);
-  // The terms at q: Theta in ws.b, J_obj, xdot = K_trp x~ (not the damping:
-  // the curve's steps do not use it).
-  (void)groupSystem(robot, pe, params, ws, q, b_T_obj_d, result.convergence.switches);
+  // The terms at q: Theta in ws.b, J_obj, xdot = K_trp x~ (not Gamma or the
+  // damping: the curve's steps use neither).
+  (void)groupSystem(robot, pe, params, ws, q, b_T_obj_d, result.convergence.switches, false);
   const Scalar residual = fastGroupTangent(ws, result, z, lambda, slope);
   const Scalar curvature = fastGroupCurvature(pe, ws, q, lambda, z);
   // The early exit stops only at a minimum along the curve: at a maximum

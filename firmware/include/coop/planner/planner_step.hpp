@@ -27,17 +27,17 @@ bool localSystem(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p
 /// Gamma (in ws.A), Theta (in ws.b) of Eq. (13), J_obj and the desired object
 /// twist xdot = K_trp x~(T_obj_d, T_obj(q)) at q, with the parameters `p` for
 /// the terms and `params` for K_trp. Returns true when a joint-limit weight
-/// is non-zero.
+/// is non-zero. `with_gamma` false: ws.A is left alone (Theta only).
 template <typename Scalar, typename Model>
 bool groupSystem(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p,
                  const Params<Scalar, Model>& params, PlannerWorkspace<Scalar, Model>& ws,
                  const JointVector<Scalar, Model>& q, const Transform<Scalar>& b_T_obj_d,
-                 int& switches) {
+                 int& switches, bool with_gamma = true) {
   evaluateKinematics(robot, ws, q);
   for (int j = kGroupFirstPoi; j < kPoiCount; ++j) evaluatePoi(p, ws, j, switches);
   const bool limit_active = evaluateLimits(p, ws, q);
   // A = Gamma, b = Theta: the POI rows only, no transport rows.
-  assembleSystem<Scalar, Model, kTransportRows + 3 * kGroupFirstPoi>(p, ws, q);
+  assembleSystem<Scalar, Model, kTransportRows + 3 * kGroupFirstPoi>(p, ws, q, with_gamma);
   ws.xdot.noalias() = params.K_trp * poseError(b_T_obj_d, ws.b_T_obj);
   return limit_active;
 }

@@ -194,14 +194,17 @@ bool evaluateLimits(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar
 }
 
 /// A (lower triangle) and b from the rows [first_row, kStackRows) of R, t, and
-/// the joint-space and limit terms.
+/// the joint-space and limit terms; b alone where `with_a` is false (A left
+/// as it was: the same work on every input either way).
 template <typename Scalar, typename Model, int kFirstRow>
 void assembleSystem(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar, Model>& ws,
-                    const JointVector<Scalar, Model>& q) {
+                    const JointVector<Scalar, Model>& q, bool with_a = true) {
   constexpr int kRows = kStackRows - kFirstRow;
   const JointVector<Scalar, Model> to_best = params.q_mpb - q;
-  ws.A = params.W3;
-  ws.A.diagonal() += ws.lim_w;
+  if (with_a) {
+    ws.A = params.W3;
+    ws.A.diagonal() += ws.lim_w;
+  }
   if (ws.joint_terms_diagonal) {
     ws.qdot_mpb = ws.k_mpb_diagonal.cwiseProduct(to_best);
     ws.b = ws.w3_diagonal.cwiseProduct(ws.qdot_mpb);
@@ -222,7 +225,7 @@ void assembleSystem(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar
   if constexpr (kFirstRow >= kTransportRows) {
     if (!ws.fixed_work && (ws.R.template bottomRows<kRows>().array() == Scalar(0)).all()) return;
   }
-  addGramLower<Scalar, kRows, Model::kDof>(ws.R.template bottomRows<kRows>(), ws.A);
+  if (with_a) addGramLower<Scalar, kRows, Model::kDof>(ws.R.template bottomRows<kRows>(), ws.A);
   ws.b.noalias() +=
       ws.R.template bottomRows<kRows>().transpose() * ws.t.template bottomRows<kRows>();
 }
