@@ -178,17 +178,22 @@ TEST(GroupOptim, NearASingularityTheStepIsDampedAndFinite) {
   }
 }
 
-TEST(GroupOptim, SigmaMinEstimateMatchesTheSvd) {
-  std::mt19937 rng(4);
+/// J_obj at a random configuration, the object 0.17 m ahead of the flange.
+Jacobian<double> randomObjectJacobian(std::mt19937& rng) {
   Transform<double> grasp;
   grasp.p = Vec3<double>(0.17, 0.0, 0.0);
   KinematicsData<double> kin;
+  forwardKinematics(kin, test::randomJoints(rng));
+  Jacobian<double> J;
+  objectJacobian(kin, grasp, J);
+  return J;
+}
+
+TEST(GroupOptim, SigmaMinEstimateMatchesTheSvd) {
+  std::mt19937 rng(4);
   double worst = 0.0;
   for (int n = 0; n < 300; ++n) {
-    const JointVector<double> q = test::randomJoints(rng);
-    forwardKinematics(kin, q);
-    Jacobian<double> J;
-    objectJacobian(kin, grasp, J);
+    const Jacobian<double> J = randomObjectJacobian(rng);
     const double sigma = test::smallestSingularValue(J);
     Vec6<double> v;
     const Mat6<double> G = J * J.transpose();
@@ -205,16 +210,10 @@ TEST(GroupOptim, SigmaMinEstimateMatchesTheSvd) {
 TEST(GroupOptim, UndampedTestMatchesTheSvd) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> factor(0.5, 1.5);
-  Transform<double> grasp;
-  grasp.p = Vec3<double>(0.17, 0.0, 0.0);
-  KinematicsData<double> kin;
   int above = 0;
   int below = 0;
   for (int n = 0; n < 300; ++n) {
-    const JointVector<double> q = test::randomJoints(rng);
-    forwardKinematics(kin, q);
-    Jacobian<double> J;
-    objectJacobian(kin, grasp, J);
+    const Jacobian<double> J = randomObjectJacobian(rng);
     const double sigma = test::smallestSingularValue(J);
     const Mat6<double> G = J * J.transpose();
     const double floor = factor(rng) * sigma * sigma;
