@@ -144,4 +144,26 @@ void setGramLower(const Eigen::MatrixBase<RDerived>& R, Eigen::MatrixBase<HDeriv
   gramLower<Scalar, M, N, false>(R, H);
 }
 
+/// L := the Cholesky factor of A - shift I (A's lower triangle read, L's
+/// lower triangle written), or false at the first pivot that is not
+/// positive: whether A - shift I is positive definite. Not FixedCholesky,
+/// which floors its pivots to keep the factor finite, nor Eigen::LLT, a
+/// large instantiation per size in every planner instance file.
+template <typename Scalar, int N>
+bool checkedCholesky(const Eigen::Matrix<Scalar, N, N>& A, Scalar shift,
+                     Eigen::Matrix<Scalar, N, N>& L) {
+  for (int j = 0; j < N; ++j) {
+    Scalar pivot = A(j, j) - shift;
+    for (int k = 0; k < j; ++k) pivot -= L(j, k) * L(j, k);
+    if (!(pivot > Scalar(0))) return false;
+    L(j, j) = std::sqrt(pivot);
+    for (int i = j + 1; i < N; ++i) {
+      Scalar v = A(i, j);
+      for (int k = 0; k < j; ++k) v -= L(i, k) * L(j, k);
+      L(i, j) = v / L(j, j);
+    }
+  }
+  return true;
+}
+
 }  // namespace coop

@@ -56,18 +56,7 @@ Scalar smallestEigenvalue(const Mat6<Scalar>& G, Vec6<Scalar>& v, bool cold) {
 template <typename Scalar>
 bool eigenvaluesExceed(const Mat6<Scalar>& G, Scalar floor) {
   Mat6<Scalar> L;
-  for (int j = 0; j < 6; ++j) {
-    Scalar d = G(j, j) - floor;
-    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
-    if (!(d > Scalar(0))) return false;
-    L(j, j) = std::sqrt(d);
-    for (int i = j + 1; i < 6; ++i) {
-      Scalar s = G(i, j);
-      for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
-      L(i, j) = s / L(j, j);
-    }
-  }
-  return true;
+  return checkedCholesky(G, floor, L);
 }
 
 /// mu^2 of the damping rule for a given sigma_min^2.

@@ -176,12 +176,13 @@ bool restoreConstraint(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar,
   return clamped;
 }
 
-/// With early exit, the projections after the approach and the restorations
-/// of the trials stop after a step below sqrt(eps) rad: Gauss-Newton
-/// converges quadratically, so the next would move q by about eps.
-template <typename Scalar>
-Scalar projectionSettled(bool early_exit) {
-  return early_exit ? std::sqrt(std::numeric_limits<Scalar>::epsilon()) : Scalar(0);
+/// Where the work need not be fixed (early exit), the projections after the
+/// approach and the restorations of the trials stop after a step below
+/// sqrt(eps) rad: Gauss-Newton converges quadratically, so the next would
+/// move q by about eps.
+template <typename Scalar, typename Model>
+Scalar projectionSettled(const PlannerWorkspace<Scalar, Model>& ws) {
+  return ws.fixed_work ? Scalar(0) : std::sqrt(std::numeric_limits<Scalar>::epsilon());
 }
 
 /// groupResidualJacobian's terms besides H: A := C(lambda) - A (A = H on
@@ -473,7 +474,7 @@ COOP_PLANNER_NOINLINE bool fastGroupIteration(const RobotSetup<Scalar>& robot,
     trial = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
     clamped = (trial - free).cwiseAbs().maxCoeff() > Scalar(0);
     clamped = restoreConstraint(robot, ws, b_T_obj_d, kFastGroupRestorations, trial,
-                                projectionSettled<Scalar>(!ws.fixed_work)) ||
+                                projectionSettled(ws)) ||
               clamped;
     return potential(robot, pe, ws, trial, b_T_obj_d, kGroupFirstPoi, false);
   };
@@ -576,9 +577,9 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   const bool approach_clamped = result.clamped;
   prepare(pe, robot, w_obstacles, ws);
   const int newton_iterations = std::min(params.fast_iterations, kFastGroupIterations);
-  result.clamped = restoreConstraint(robot, ws, b_T_obj_d, kFastGroupProjections, q,
-                                     projectionSettled<Scalar>(short_approach)) ||
-                   result.clamped;
+  result.clamped =
+      restoreConstraint(robot, ws, b_T_obj_d, kFastGroupProjections, q, projectionSettled(ws)) ||
+      result.clamped;
   Scalar P = potential(robot, pe, ws, q, b_T_obj_d, kGroupFirstPoi, false);
 
   bool stopped_at_minimum = false;

@@ -45,45 +45,24 @@ template <typename Scalar, typename Model>
 void prepare(const Params<Scalar, Model>& params, const RobotSetup<Scalar>& robot,
              const ObstacleSet<Scalar, kMaxObstacles>& w_obstacles,
              PlannerWorkspace<Scalar, Model>& ws) {
-  // Their Cholesky factors (validated positive definite): element-wise
-  // square roots for diagonal weights.
-  if (isDiagonal(params.W1)) {
-    ws.L1t = params.W1.diagonal().cwiseSqrt().asDiagonal();
-  } else {
-    ws.L1t = params.W1.llt().matrixU();
-  }
-  if (isDiagonal(params.W_obs)) {
-    ws.Lobs_t = params.W_obs.diagonal().cwiseSqrt().asDiagonal();
-  } else {
-    ws.Lobs_t = params.W_obs.llt().matrixU();
-  }
-  // Diagonal weights (the paper's scalars) whiten by a row scaling instead of
-  // a triangular product: a property of the parameters, fixed for the call.
-  ws.w1_diagonal =
-      (ws.L1t - Mat6<Scalar>(ws.L1t.diagonal().asDiagonal())).cwiseAbs().maxCoeff() == Scalar(0);
-  ws.wobs_diagonal =
-      (ws.Lobs_t - Mat3<Scalar>(ws.Lobs_t.diagonal().asDiagonal())).cwiseAbs().maxCoeff() ==
-      Scalar(0);
+  // Their Cholesky factors (validated positive definite). Diagonal weights
+  // (the paper's scalars) factor element-wise and whiten by a row scaling
+  // instead of a triangular product: a property of the parameters, fixed for
+  // the call.
+  ws.w1_diagonal = isDiagonal(params.W1);
+  ws.wobs_diagonal = isDiagonal(params.W_obs);
+  ws.L1t = upperCholeskyFactor(params.W1, ws.w1_diagonal);
+  ws.Lobs_t = upperCholeskyFactor(params.W_obs, ws.wobs_diagonal);
   ws.Lobs_tK.noalias() = ws.Lobs_t * params.K_obs;
   ws.Q_obs.noalias() = ws.Lobs_tK.transpose() * ws.Lobs_tK;
   const Mat3<Scalar> Q_iso = Scalar(ws.Q_obs.trace() / Scalar(3)) * Mat3<Scalar>::Identity();
   ws.q_obs_isotropic = (ws.Q_obs - Q_iso).cwiseAbs().maxCoeff() == Scalar(0);
   // Diagonal joint-space gains (the paper's scalars) turn three 7x7
   // matrix-vector products per step into element-wise ones.
-  const auto off_diagonal = [](const auto& M) {
-    return (M - typename PlannerWorkspace<Scalar, Model>::MatJ(M.diagonal().asDiagonal()))
-        .cwiseAbs()
-        .maxCoeff();
-  };
-  ws.joint_terms_diagonal =
-      off_diagonal(params.W3) == Scalar(0) && off_diagonal(params.K_mpb) == Scalar(0);
+  ws.joint_terms_diagonal = isDiagonal(params.W3) && isDiagonal(params.K_mpb);
   ws.w3_diagonal = params.W3.diagonal();
   ws.k_mpb_diagonal = params.K_mpb.diagonal();
-  if (ws.joint_terms_diagonal) {  // the same entries as the product, without it
-    ws.W3_K_mpb = (ws.w3_diagonal.cwiseProduct(ws.k_mpb_diagonal)).asDiagonal();
-  } else {
-    ws.W3_K_mpb.noalias() = params.W3 * params.K_mpb;
-  }
+  ws.W3_K_mpb = gainProduct(params.W3, params.K_mpb, ws.joint_terms_diagonal);
   for (int i = 0; i < Model::kDof; ++i) {
     ws.q_lo(i) = Scalar(Model::kQMin[static_cast<std::size_t>(i)]);
     ws.q_hi(i) = Scalar(Model::kQMax[static_cast<std::size_t>(i)]);

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "coop/kinematics/status.hpp"
+#include "coop/planner/cholesky.hpp"
 #include "coop/planner/gain_matrices.hpp"
 #include "coop/planner/obstacles.hpp"
 #include "coop/planner/params.hpp"
@@ -34,31 +35,20 @@ Status validateTransform(const Transform<Scalar>& T) {
 }
 
 /// Symmetric (to rounding) and positive definite: the Cholesky factor of the
-/// lower triangle exists, with pivots no more than 1e6 apart. A loop of its
-/// own rather than Eigen::LLT, whose blocked algorithm is a large template
-/// instantiation per size (3, 6, 7) in every planner instance file.
+/// lower triangle exists (checkedCholesky), with pivots no more than 1e6
+/// apart.
 template <typename Scalar, int N>
 bool isSymmetricPositiveDefinite(const Eigen::Matrix<Scalar, N, N>& W) {
   if (!W.allFinite()) return false;
-  const Scalar scale = W.cwiseAbs().maxCoeff();
   if (isDiagonal(W)) {  // the factor's diagonal is the square root of W's
     const Eigen::Matrix<Scalar, N, 1> w = W.diagonal();
     return w.minCoeff() > Scalar(0) &&
            std::sqrt(w.maxCoeff()) / std::sqrt(w.minCoeff()) < Scalar(1e6);
   }
+  const Scalar scale = W.cwiseAbs().maxCoeff();
   if ((W - W.transpose()).cwiseAbs().maxCoeff() > Scalar(1e-6) * scale) return false;
   Eigen::Matrix<Scalar, N, N> L = Eigen::Matrix<Scalar, N, N>::Zero();
-  for (int j = 0; j < N; ++j) {
-    Scalar pivot = W(j, j);
-    for (int k = 0; k < j; ++k) pivot -= L(j, k) * L(j, k);
-    if (!(pivot > Scalar(0))) return false;
-    L(j, j) = std::sqrt(pivot);
-    for (int i = j + 1; i < N; ++i) {
-      Scalar v = W(i, j);
-      for (int k = 0; k < j; ++k) v -= L(i, k) * L(j, k);
-      L(i, j) = v / L(j, j);
-    }
-  }
+  if (!checkedCholesky(W, Scalar(0), L)) return false;
   // Reject weights that are PD only by a rounding error.
   const Eigen::Matrix<Scalar, N, 1> d = L.diagonal();
   return d.minCoeff() > Scalar(0) && d.maxCoeff() / d.minCoeff() < Scalar(1e6);
