@@ -610,9 +610,9 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   if (!q.allFinite() || !ws.qdot.allFinite()) return Status::kNonFinite;
   result.damped = mu2 > Scalar(0);
   result.limit_active = ws.lim_w.maxCoeff() > Scalar(0) || result.clamped;
-  forwardKinematics(ws.kin, q);
+  evaluatePose(robot, ws, q);
   result.q_d = q;
-  result.w_T_obj = robot.w_T_b * (ws.kin.tcp * robot.ee_T_obj);
+  result.w_T_obj = robot.w_T_b * ws.b_T_obj;
   result.convergence.last_qdot = ws.qdot.norm();
   out = result;
   return Status::kOk;

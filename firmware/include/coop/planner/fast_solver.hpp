@@ -206,8 +206,7 @@ template <typename Scalar, typename Model>
 Scalar potential(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& pe,
                  PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q,
                  const Transform<Scalar>& b_T_goal, int first_poi, bool with_transport) {
-  forwardKinematics(ws.kin, q);
-  ws.b_T_obj = ws.kin.tcp * robot.ee_T_obj;
+  evaluatePose(robot, ws, q);
   Scalar P = Scalar(0);
   if (with_transport) {
     const Vec6<Scalar> x = poseError(b_T_goal, ws.b_T_obj);
@@ -319,9 +318,9 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   ws.qdot = ws.chol.solve(ws.b);
   if (!q.allFinite() || !ws.qdot.allFinite()) return Status::kNonFinite;
   result.limit_active = ws.lim_w.maxCoeff() > Scalar(0) || result.clamped;
-  forwardKinematics(ws.kin, q);
+  evaluatePose(robot, ws, q);
   result.q_d0 = q;
-  result.w_T_obj_d0 = robot.w_T_b * (ws.kin.tcp * robot.ee_T_obj);
+  result.w_T_obj_d0 = robot.w_T_b * ws.b_T_obj;
   result.convergence.last_qdot = ws.qdot.norm();
   out = result;
   return Status::kOk;

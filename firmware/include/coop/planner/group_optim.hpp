@@ -58,9 +58,9 @@ Status groupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& 
     }
   }
   if (!q.allFinite() || !ws.qdot.allFinite()) return Status::kNonFinite;
-  forwardKinematics(ws.kin, q);
+  detail::evaluatePose(robot, ws, q);
   result.q_d = q;
-  result.w_T_obj = robot.w_T_b * (ws.kin.tcp * robot.ee_T_obj);
+  result.w_T_obj = robot.w_T_b * ws.b_T_obj;
   result.convergence.last_qdot = ws.qdot.norm();
   result.convergence.steps = step;
   result.limit_active = result.limit_active || result.clamped;

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include <Eigen/Cholesky>
@@ -38,6 +39,27 @@ auto smoothstepArray(const Eigen::ArrayBase<Derived>& x) {
   using Scalar = typename Derived::Scalar;
   const auto c = x.max(Scalar(0)).min(Scalar(1)).eval();
   return (c * c * (Scalar(3) - Scalar(2) * c)).eval();
+}
+
+/// The same bits (NaN and the sign of zero included).
+template <typename Derived>
+bool sameBits(const Eigen::DenseBase<Derived>& a, const Eigen::DenseBase<Derived>& b) {
+  return std::memcmp(a.derived().data(), b.derived().data(),
+                     sizeof(typename Derived::Scalar) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+/// The grasp of the kinematics in ws: prepare() records robot's, and forgets
+/// the kinematics where it differs from the last one's. Every evaluation
+/// until the next prepare() is for the robot prepared with.
+template <typename Scalar, typename Model>
+void recordGrasp(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar, Model>& ws) {
+  if (sameBits(robot.ee_T_obj.R, ws.kin_ee_T_obj.R) &&
+      sameBits(robot.ee_T_obj.p, ws.kin_ee_T_obj.p)) {
+    return;
+  }
+  ws.kin_ee_T_obj = robot.ee_T_obj;
+  ws.pose_current = false;
+  ws.jacobian_current = false;
 }
 
 /// Per-call constants and the obstacles moved into the robot's base frame.
@@ -83,6 +105,7 @@ void prepare(const Params<Scalar, Model>& params, const RobotSetup<Scalar>& robo
     ws.uz(k) = line ? o.dir.z() : Scalar(0);
     ws.in_use(k) = live ? Scalar(1) : Scalar(0);
   }
+  recordGrasp(robot, ws);
   ws.fixed_work = !(params.early_exit_qdot > Scalar(0));
   ws.visited_slots =
       ws.fixed_work ? PlannerWorkspace<Scalar, Model>::kSlots : static_cast<int>(w_obstacles.size);
@@ -108,13 +131,31 @@ Vec3<Scalar> poiAt(const PlannerWorkspace<Scalar, Model>& ws, int j) {
   return ws.kin.tcp.p;
 }
 
-/// Forward kinematics, object pose and J_obj at q.
+/// Forward kinematics and the object pose at q (ws.kin, ws.b_T_obj), for the
+/// robot ws was prepared with. Where the work need not be fixed (early exit)
+/// an evaluation at the joints of the last one is skipped: it would write the
+/// same bits. The line searches' accepted trial is where the next iteration
+/// starts, and the last iterate is where the result's step is evaluated. The
+/// fixed work evaluates every time, so that every call costs the same.
+template <typename Scalar, typename Model>
+void evaluatePose(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar, Model>& ws,
+                  const JointVector<Scalar, Model>& q) {
+  if (!ws.fixed_work && ws.pose_current && sameBits(q, ws.kin_q)) return;
+  forwardKinematics(ws.kin, q);
+  ws.b_T_obj = ws.kin.tcp * robot.ee_T_obj;
+  ws.pose_current = !ws.fixed_work;
+  ws.jacobian_current = false;
+  if (ws.pose_current) ws.kin_q = q;
+}
+
+/// Forward kinematics, object pose and J_obj at q (skipped as evaluatePose).
 template <typename Scalar, typename Model>
 void evaluateKinematics(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar, Model>& ws,
                         const JointVector<Scalar, Model>& q) {
-  forwardKinematics(ws.kin, q);
-  ws.b_T_obj = ws.kin.tcp * robot.ee_T_obj;
+  if (!ws.fixed_work && ws.jacobian_current && sameBits(q, ws.kin_q)) return;
+  evaluatePose(robot, ws, q);
   pointJacobian(ws.kin, Model::kDof, ws.b_T_obj.p, ws.J_obj);
+  ws.jacobian_current = true;
 }
 
 /// Law (5)-(6), or the smooth law, for POI j against every obstacle slot:

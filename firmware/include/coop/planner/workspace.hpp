@@ -33,8 +33,15 @@ struct PlannerWorkspace {
   using SlotArray = Eigen::Array<Scalar, kSlots, 1>;
 
   KinematicsData<Scalar, Model> kin;
-  Transform<Scalar> b_T_obj;         ///< object pose at the iterate (base frame)
-  Jacobian<Scalar, Model> J_obj;     ///< 6 x kDof
+  Transform<Scalar> b_T_obj;      ///< object pose at the iterate (base frame)
+  Jacobian<Scalar, Model> J_obj;  ///< 6 x kDof
+  /// The joints kin and b_T_obj (and J_obj, where jacobian_current) were last
+  /// evaluated at, for the grasp kin_ee_T_obj (evaluatePose; prepare() clears
+  /// both flags where the grasp changes).
+  Joints kin_q = Joints::Zero();
+  Transform<Scalar> kin_ee_T_obj{};
+  bool pose_current = false;
+  bool jacobian_current = false;
   LinearJacobian<Scalar, Model> Jv;  ///< 3 x kDof, scratch for one POI
 
   /// Stacked rows R (kStackRows x kDof) and targets t (kStackRows).
