@@ -167,6 +167,62 @@ TEST(PotentialHessian, IsSymmetricWhereBIsTheGradientOfP) {
   }
 }
 
+/// GroupOptim's curvature along one direction (groupCurvature) is the full
+/// Lagrangian Hessian contracted with it: dq^T (H - C(lambda)) dq, H from
+/// groupHessian and C from contractedJacobianDerivative at the object. Both
+/// the fixed work and the early exit's (which skips POIs out of reach), with
+/// obstacles at every POI and radius of the band test and joints inside the
+/// limit margins.
+TEST(GroupCurvature, IsTheHessianContractedWithTheDirection) {
+  test::PaperScenario<> s;
+  const double r_obs = weighted().r_obs;
+  const double band = weighted().obstacle_band;
+  const double radii[] = {0.1, r_obs - band + 1e-4, r_obs - 0.5 * band, r_obs - 1e-4, 0.4};
+  std::mt19937 rng(31);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  double worst = 0.0;
+  int cases = 0;
+  for (const bool early_exit : {false, true}) {
+    Params<double> p = weighted();
+    p.early_exit_qdot = early_exit ? 1e-7 : 0.0;
+    for (int n = 0; n < 12; ++n) {
+      // Every third one with a joint inside its limit margin.
+      const JointVector<double> q = test::randomJoints(rng, n % 3 == 0 ? 0.0 : 0.15);
+      const RobotSetup<double>& robot = s.robots[std::size_t(n % 2)];
+      for (int j = kGroupFirstPoi; j < kPoiCount; ++j) {
+        for (const double r : radii) {
+          ObstacleSet<double> obstacles;
+          ASSERT_EQ(
+              obstacles.push(obstacleAt(robot, q, kAllPois[std::size_t(j)], r, n % 2 == 0, rng)),
+              Status::kOk);
+          PlannerWorkspace<double> ws;
+          detail::prepare(p, robot, obstacles, ws);
+          ASSERT_EQ(ws.fixed_work, !early_exit);
+          (void)rightHandSide(robot, p, ws, q, robot.w_T_b.inverse() * s.w_T_obj, false);
+          Vec6<double> lambda;
+          JointVector<double> dq;
+          for (int k = 0; k < 6; ++k) lambda(k) = normal(rng);
+          for (int k = 0; k < kDof; ++k) dq(k) = normal(rng);
+          MatJ H;
+          detail::groupHessian(p, ws, q, H);
+          MatJ C;
+          contractedJacobianDerivative(ws.kin, kDof, ws.b_T_obj.p, Vec3<double>(lambda.head<3>()),
+                                       Vec3<double>(lambda.tail<3>()), C);
+          const double expected = dq.dot((H - C) * dq);
+          const double got = detail::groupCurvature(p, ws, q, lambda, dq);
+          const double e =
+              std::abs(got - expected) / (1.0 + dq.squaredNorm() * (H - C).cwiseAbs().maxCoeff());
+          EXPECT_LT(e, 1e-13) << "POI " << j << " r " << r << " early exit " << early_exit;
+          worst = std::max(worst, e);
+          ++cases;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(cases, 2 * 12 * 3 * 5);
+  RecordProperty("worst_relative_error", std::to_string(worst));
+}
+
 INSTANTIATE_TEST_SUITE_P(LocalAndGroup, PotentialHessian, ::testing::Bool(),
                          [](const auto& suite_param) {
                            return suite_param.param ? "Local" : "Group";

@@ -2,6 +2,7 @@
 // Umbrella header of the heap-free kinematics library.
 #include "coop/kinematics/atan2.hpp"
 #include "coop/kinematics/dh_row.hpp"
+#include "coop/kinematics/directional_motion.hpp"
 #include "coop/kinematics/forward_kinematics.hpp"
 #include "coop/kinematics/iiwa14_model.hpp"
 #include "coop/kinematics/jacobian.hpp"

@@ -368,7 +368,6 @@ COOP_PLANNER_NOINLINE Scalar fastGroupTangent(PlannerWorkspace<Scalar, Model>& w
                                               Scalar& slope) {
   constexpr int kDof = Model::kDof;
   using Joints = JointVector<Scalar, Model>;
-  using MatJ = Eigen::Matrix<Scalar, kDof, kDof>;
   const Joints theta = ws.b;
   const Jacobian<Scalar, Model> J = ws.J_obj;
   const Vec6<Scalar> xdot = ws.xdot;
@@ -387,12 +386,12 @@ COOP_PLANNER_NOINLINE Scalar fastGroupTangent(PlannerWorkspace<Scalar, Model>& w
   const Scalar tolerance = fastTolerance<Scalar>() * (Scalar(1) + theta.norm());
   result.convergence.steps += residual > tolerance ? 1 : 0;
 
-  // The tangent: the projector's column with the largest diagonal entry.
-  MatJ N = MatJ::Identity();
-  N.noalias() -= Y.transpose() * Y;
+  // The tangent: the projector's column with the largest diagonal entry
+  // (1 - |Y e_k|^2); only that column is formed.
   int k_max = 0;
-  N.diagonal().maxCoeff(&k_max);
-  z = N.col(k_max);
+  (Scalar(1) - Y.colwise().squaredNorm().array()).maxCoeff(&k_max);
+  z.noalias() = -(Y.transpose() * Y.col(k_max));
+  z(k_max) += Scalar(1);
   z /= std::max(z.norm(), std::numeric_limits<Scalar>::min());
 
   // Slope of P along the curve.
@@ -401,23 +400,18 @@ COOP_PLANNER_NOINLINE Scalar fastGroupTangent(PlannerWorkspace<Scalar, Model>& w
 }
 
 /// Step 3's curvature z^T W z of P along the curve at q, W the Lagrangian's
-/// Hessian at fixed lambda, -d(Theta + J^T lambda)/dq, exactly
-/// (potential_hessian.hpp, jacobian_derivative.hpp). ws as fastGroupTangent
-/// left it. Out of line with COOP_PLANNER_NOINLINE.
+/// Hessian at fixed lambda, -d(Theta + J^T lambda)/dq, exactly, contracted
+/// with z as it is computed (groupCurvature: directional_motion.hpp), not
+/// formed. ws as fastGroupTangent left it. Out of line with
+/// COOP_PLANNER_NOINLINE (its directional sums are then on the stack only
+/// while it runs).
 template <typename Scalar, typename Model>
 COOP_PLANNER_NOINLINE Scalar fastGroupCurvature(const Params<Scalar, Model>& pe,
                                                 PlannerWorkspace<Scalar, Model>& ws,
                                                 const JointVector<Scalar, Model>& q,
                                                 const Vec6<Scalar>& lambda,
                                                 const JointVector<Scalar, Model>& z) {
-  constexpr int kDof = Model::kDof;
-  JointMatrix<Scalar, Model> W;
-  groupHessian(pe, ws, q, W);
-  JointMatrix<Scalar, Model> C;
-  contractedJacobianDerivative(ws.kin, kDof, ws.b_T_obj.p, Vec3<Scalar>(lambda.template head<3>()),
-                               Vec3<Scalar>(lambda.template tail<3>()), C);
-  W -= C;
-  return z.dot(W * z);
+  return groupCurvature(pe, ws, q, lambda, z);
 }
 
 /// One Newton iteration of fastGroupOptim along the constraint (its step 3):

@@ -9,8 +9,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include <Eigen/Cholesky>
 
@@ -41,11 +43,24 @@ auto smoothstepArray(const Eigen::ArrayBase<Derived>& x) {
   return (c * c * (Scalar(3) - Scalar(2) * c)).eval();
 }
 
-/// The same bits (NaN and the sign of zero included).
+/// The same bits (NaN and the sign of zero included). Element by element
+/// rather than std::memcmp: a library call on the host (and its lazy
+/// binding on the first one) for what is a few integer compares.
 template <typename Derived>
 bool sameBits(const Eigen::DenseBase<Derived>& a, const Eigen::DenseBase<Derived>& b) {
-  return std::memcmp(a.derived().data(), b.derived().data(),
-                     sizeof(typename Derived::Scalar) * static_cast<std::size_t>(a.size())) == 0;
+  using Scalar = typename Derived::Scalar;
+  using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
+  static_assert(sizeof(Bits) == sizeof(Scalar), "a 32- or 64-bit floating-point type");
+  const Scalar* x = a.derived().data();
+  const Scalar* y = b.derived().data();
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    Bits u = 0;
+    Bits v = 0;
+    std::memcpy(&u, x + i, sizeof u);
+    std::memcpy(&v, y + i, sizeof v);
+    if (u != v) return false;
+  }
+  return true;
 }
 
 /// The grasp of the kinematics in ws: prepare() records robot's, and forgets

@@ -17,6 +17,7 @@
 // and the limit margin's edges, where h'' jumps (h' does not, so the Hessian
 // is continuous there).
 
+#include "coop/kinematics/directional_motion.hpp"
 #include "coop/kinematics/jacobian_derivative.hpp"
 #include "coop/planner/planner_terms.hpp"
 
@@ -29,17 +30,17 @@ Scalar limitCurvature(Scalar u) {
   return u >= Scalar(1) ? Scalar(1) : c * c * (Scalar(9) - Scalar(8) * c);  // u h' + h
 }
 
-/// H -= the obstacle terms' part for the POI at x (base frame), moved by
-/// joints 1..last_joint with linear Jacobian Jv. ws.kin at the iterate.
-/// One pass over the slots with nine running sums (M is symmetric: six),
-/// no per-slot arrays: this function sits under the polish's frames, at the
-/// M7 image's stack high-water mark.
+/// The obstacle terms' second-order moments for the POI at x (base frame):
+/// M = sum s (I - u u^T) + w d d^T (w = s'(r) / r) and D = sum s d. Returns
+/// false where no slot reaches x (then M = 0 and D = 0). One pass over the
+/// slots with nine running sums (M is symmetric: six), no per-slot arrays:
+/// the Hessian sits under the polish's frames, at the M7 image's stack
+/// high-water mark.
 template <typename Scalar, typename Model>
-void addObstacleHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
-                        const Vec3<Scalar>& x, int last_joint,
-                        const LinearJacobian<Scalar, Model>& Jv, JointMatrix<Scalar, Model>& H) {
+bool obstacleHessianMoments(const Params<Scalar, Model>& p,
+                            const PlannerWorkspace<Scalar, Model>& ws, const Vec3<Scalar>& x,
+                            Mat3<Scalar>& M, Vec3<Scalar>& D) {
   const Scalar band = p.obstacle_band;
-  // M = sum s (I - u u^T) + w d d^T (w = s'(r) / r), D = sum s d.
   Scalar mxx = Scalar(0), myy = Scalar(0), mzz = Scalar(0);
   Scalar mxy = Scalar(0), mxz = Scalar(0), myz = Scalar(0);
   Scalar sdx = Scalar(0), sdy = Scalar(0), sdz = Scalar(0);
@@ -69,18 +70,41 @@ void addObstacleHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<S
     sdy += s * dy;
     sdz += s * dz;
   }
+  M << mxx, mxy, mxz, mxy, myy, myz, mxz, myz, mzz;
+  D = Vec3<Scalar>(sdx, sdy, sdz);
+  return in_reach;
+}
+
+/// H -= the obstacle terms' part for the POI at x (base frame), moved by
+/// joints 1..last_joint with linear Jacobian Jv. ws.kin at the iterate.
+template <typename Scalar, typename Model>
+void addObstacleHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
+                        const Vec3<Scalar>& x, int last_joint,
+                        const LinearJacobian<Scalar, Model>& Jv, JointMatrix<Scalar, Model>& H) {
+  Mat3<Scalar> M;
+  Vec3<Scalar> D;
   // Out of every obstacle's reach M = 0 and D = 0: the terms below add exact
   // zeros. Skipped only where the work need not be fixed (ws.fixed_work).
-  if (!ws.fixed_work && !in_reach) return;
-  Mat3<Scalar> M;
-  M << mxx, mxy, mxz, mxy, myy, myz, mxz, myz, mzz;
-  const Vec3<Scalar> D(sdx, sdy, sdz);
+  if (!obstacleHessianMoments(p, ws, x, M, D) && !ws.fixed_work) return;
   const Mat3<Scalar> G = p.W_obs * p.K_obs;
   JointMatrix<Scalar, Model> C;
   contractedLinearJacobianDerivative(ws.kin, last_joint, x, Vec3<Scalar>(G * D), C);
   const LinearJacobian<Scalar, Model> GMJ = (G * M) * Jv;
   H.noalias() -= Jv.transpose() * GMJ;
   H -= C;
+}
+
+/// dq^T (the obstacle terms' part of H) dq for the POI at x whose motion
+/// along dq is `motion` (directional_motion.hpp): -(v^T G M v + (G D) . a),
+/// the same terms as addObstacleHessian's contracted with dq twice.
+template <typename Scalar, typename Model>
+Scalar obstacleCurvature(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
+                         const Vec3<Scalar>& x, const PointMotion<Scalar>& motion) {
+  Mat3<Scalar> M;
+  Vec3<Scalar> D;
+  if (!obstacleHessianMoments(p, ws, x, M, D) && !ws.fixed_work) return Scalar(0);
+  const Mat3<Scalar> G = p.W_obs * p.K_obs;
+  return -(motion.v.dot(G * (M * motion.v)) + (G * D).dot(motion.a));
 }
 
 /// H += the joint-space and limit terms' part at q.
@@ -94,6 +118,41 @@ void addJointHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<Scal
     const Scalar u_hi = (q(i) - (ws.q_hi(i) - m)) / m;
     H(i, i) += p.W_lim * p.K_lim * (limitCurvature(u_lo) + limitCurvature(u_hi));
   }
+}
+
+/// dq^T H dq for the joint-space and limit terms' part of H at q.
+template <typename Scalar, typename Model>
+Scalar jointCurvature(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
+                      const JointVector<Scalar, Model>& q, const JointVector<Scalar, Model>& dq) {
+  Scalar c = dq.dot(ws.W3_K_mpb * dq);
+  const Scalar m = p.limit_margin;
+  for (int i = 0; i < Model::kDof; ++i) {
+    const Scalar u_lo = (ws.q_lo(i) + m - q(i)) / m;
+    const Scalar u_hi = (q(i) - (ws.q_hi(i) - m)) / m;
+    c += p.W_lim * p.K_lim * (limitCurvature(u_lo) + limitCurvature(u_hi)) * dq(i) * dq(i);
+  }
+  return c;
+}
+
+/// dq^T (groupHessian - C(lambda)) dq at q, C(lambda) = d(J_obj^T lambda)/dq:
+/// the curvature along dq of GroupOptim's Lagrangian at fixed lambda, in
+/// O(kDof) per POI (directional_motion.hpp) instead of the full Hessian's
+/// O(kDof^2). Precondition as groupHessian.
+template <typename Scalar, typename Model>
+Scalar groupCurvature(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
+                      const JointVector<Scalar, Model>& q, const Vec6<Scalar>& lambda,
+                      const JointVector<Scalar, Model>& dq) {
+  DirectionalMotion<Scalar, Model> m;
+  directionalMotion(ws.kin, dq, m);
+  Scalar c = jointCurvature(p, ws, q, dq);
+  for (int j = kGroupFirstPoi; j < kPoiCount; ++j) {
+    const int last = poiLastJoint<Model>(kAllPois[static_cast<std::size_t>(j)]);
+    const Vec3<Scalar> x = poiAt(ws, j);
+    c += obstacleCurvature(p, ws, x, pointMotion(m, last, x));
+  }
+  const PointMotion<Scalar> object = pointMotion(m, Model::kDof, ws.b_T_obj.p);
+  const Vec3<Scalar> alpha = m.alpha[static_cast<std::size_t>(Model::kDof - 1)];
+  return c - (lambda.template head<3>().dot(object.a) + lambda.template tail<3>().dot(alpha));
 }
 
 /// H = -dTheta/dq of GroupOptim's terms (POIs from kGroupFirstPoi on) at q.
