@@ -530,17 +530,18 @@ template <typename Scalar, typename Model>
 Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
                       PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q_now,
                       const Transform<Scalar>& w_T_obj_d,
-                      const ObstacleSet<Scalar, kMaxObstacles>& w_obstacles,
+                      const ObstacleSet<Scalar, kMaxObstacles>& w_obstacles, const GainShape& shape,
                       GroupResult<Scalar, Model>& out) {
   using Joints = JointVector<Scalar, Model>;
-  const Params<Scalar, Model> pe = gainWeightedParams(params);
+  const Params<Scalar, Model> pe = gainWeightedParams(params, shape);
+  const GainShape pe_shape = gainWeightedShape(pe, shape);
   const Transform<Scalar> b_T_obj_d = robot.w_T_b.inverse() * w_T_obj_d;
   GroupResult<Scalar, Model> result;
   int scratch_switches = 0;
 
   // The approach: Alg. 2's own flow, in coarse steps, until it is close to the
   // constraint (x~ shrinks by (1 - K_trp dt)^n: to 4 % for the paper's gains).
-  prepare(params, robot, w_obstacles, ws);
+  prepare(params, shape, robot, w_obstacles, ws);
   Joints q;
   // From q_now (clamped), with the approach's tallies (clamps, weight
   // switches) anew.
@@ -569,7 +570,7 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   const bool damped_path = approach_mu2 > Scalar(0);
   const Joints q_approach = q;
   const bool approach_clamped = result.clamped;
-  prepare(pe, robot, w_obstacles, ws);
+  switchParams(pe, pe_shape, ws);
   const int newton_iterations = std::min(params.fast_iterations, kFastGroupIterations);
   result.clamped =
       restoreConstraint(robot, ws, b_T_obj_d, kFastGroupProjections, q, projectionSettled(ws)) ||
@@ -587,7 +588,7 @@ Status fastGroupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   // An early exit skips it where the Newton phase stopped at a minimum whose
   // KKT residual is below early_exit_qdot and that point is undamped; one
   // that ran out of iterations is polished as without early exit.
-  prepare(params, robot, w_obstacles, ws);
+  switchParams(params, shape, ws);
   if (damped_path) {
     q = q_approach;
     result.clamped = approach_clamped;

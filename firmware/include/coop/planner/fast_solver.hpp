@@ -91,20 +91,40 @@ Scalar fastTolerance() {
 
 /// The parameters whose A is the Gauss-Newton matrix of P and whose b is the
 /// same as the original's: every weight times its gain, every gain 1.
+/// `shape`: gainShape(p), known already.
 template <typename Scalar, typename Model>
-Params<Scalar, Model> gainWeightedParams(const Params<Scalar, Model>& p) {
+Params<Scalar, Model> gainWeightedParams(const Params<Scalar, Model>& p, const GainShape& shape) {
   Params<Scalar, Model> e = p;
-  e.W1 = gainProduct(p.W1, p.K_trp);
+  e.W1 = gainProduct(p.W1, p.K_trp, shape.W1 && shape.K_trp);
   e.W1 = Scalar(0.5) * (e.W1 + e.W1.transpose()).eval();
   e.K_trp.setIdentity();
   e.W_obs = ((p.W_obs * p.K_obs).trace() / Scalar(3)) * Mat3<Scalar>::Identity();
   e.K_obs.setIdentity();
-  e.W3 = gainProduct(p.W3, p.K_mpb);
+  e.W3 = gainProduct(p.W3, p.K_mpb, shape.W3 && shape.K_mpb);
   e.W3 = Scalar(0.5) * (e.W3 + e.W3.transpose()).eval();
   e.K_mpb.setIdentity();
   e.W_lim = p.W_lim * p.K_lim;
   e.K_lim = Scalar(1);
   return e;
+}
+
+template <typename Scalar, typename Model>
+Params<Scalar, Model> gainWeightedParams(const Params<Scalar, Model>& p) {
+  return gainWeightedParams(p, gainShape(p));
+}
+
+/// The shape of pe = gainWeightedParams(p) for p of shape `shape`: products
+/// of diagonal gains and weights are diagonal, the rest is tested; every gain
+/// is 1 and the obstacle weight a scalar.
+template <typename Scalar, typename Model>
+GainShape gainWeightedShape(const Params<Scalar, Model>& pe, const GainShape& shape) {
+  GainShape s;
+  s.W1 = (shape.W1 && shape.K_trp) || isDiagonal(pe.W1);
+  s.K_trp = true;
+  s.W_obs = true;
+  s.W3 = (shape.W3 && shape.K_mpb) || isDiagonal(pe.W3);
+  s.K_mpb = true;
+  return s;
 }
 
 /// Integral of s * r over the radii above r for the smooth weight s (see the
@@ -227,13 +247,13 @@ template <typename Scalar, typename Model>
 Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
                       PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q_now,
                       const Transform<Scalar>& w_T_goal,
-                      const ObstacleSet<Scalar, kMaxObstacles>& w_obstacles,
+                      const ObstacleSet<Scalar, kMaxObstacles>& w_obstacles, const GainShape& shape,
                       LocalResult<Scalar, Model>& out) {
   constexpr int kDof = Model::kDof;
   using Joints = JointVector<Scalar, Model>;
   using MatJ = Eigen::Matrix<Scalar, kDof, kDof>;
-  const Params<Scalar, Model> pe = gainWeightedParams(params);
-  prepare(pe, robot, w_obstacles, ws);
+  const Params<Scalar, Model> pe = gainWeightedParams(params, shape);
+  prepare(pe, gainWeightedShape(pe, shape), robot, w_obstacles, ws);
   const Transform<Scalar> b_T_goal = robot.w_T_b.inverse() * w_T_goal;
   const Scalar eps = std::numeric_limits<Scalar>::epsilon();
   LocalResult<Scalar, Model> result;
@@ -312,7 +332,7 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   }
   // The Euler step at the result, with the original parameters: how far the
   // paper's loop would still move from here.
-  prepare(params, robot, w_obstacles, ws);
+  switchParams(params, shape, ws);
   (void)localSystem(robot, params, ws, q, b_T_goal, scratch_switches);
   ws.chol.compute(ws.A);
   ws.qdot = ws.chol.solve(ws.b);

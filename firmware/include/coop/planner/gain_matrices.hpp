@@ -9,6 +9,7 @@
 #include <Eigen/Cholesky>
 
 #include "coop/kinematics/types.hpp"
+#include "coop/planner/params.hpp"
 
 namespace coop {
 
@@ -33,6 +34,30 @@ template <typename Scalar, int N>
 Eigen::Matrix<Scalar, N, N> gainProduct(const Eigen::Matrix<Scalar, N, N>& W,
                                         const Eigen::Matrix<Scalar, N, N>& K) {
   return gainProduct(W, K, isDiagonal(W) && isDiagonal(K));
+}
+
+/// Which of the parameters' gains and weights are diagonal: worked out once
+/// per planner call (gainShape, in validation) and handed on to
+/// gainWeightedParams and prepare(), instead of each testing the same
+/// matrices again (each test reads every entry).
+struct GainShape {
+  bool W1 = false;
+  bool K_trp = false;
+  bool W_obs = false;
+  bool W3 = false;
+  bool K_mpb = false;
+};
+
+/// The shape of p (finite entries: validated).
+template <typename Scalar, typename Model>
+GainShape gainShape(const Params<Scalar, Model>& p) {
+  GainShape s;
+  s.W1 = isDiagonal(p.W1);
+  s.K_trp = isDiagonal(p.K_trp);
+  s.W_obs = isDiagonal(p.W_obs);
+  s.W3 = isDiagonal(p.W3);
+  s.K_mpb = isDiagonal(p.K_mpb);
+  return s;
 }
 
 /// U with U^T U = W for a positive definite W (validated): the square roots

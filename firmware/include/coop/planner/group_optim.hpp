@@ -24,20 +24,21 @@ Status groupOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& 
                   GroupResult<Scalar, Model>& out) {
   constexpr int kDof = Model::kDof;
   static_assert(kDof > 0, "a model has joints");
-  const Status input = validatePlannerCall(robot, params, q_now, w_T_obj_d, w_obstacles);
+  GainShape shape;
+  const Status input = validatePlannerCall(robot, params, q_now, w_T_obj_d, w_obstacles, shape);
   if (input != Status::kOk) return input;
   if (params.solver == Solver::kFast) {
 #if defined(COOP_PLANNER_NO_FAST_SOLVER)
     return Status::kInvalidArgument;  // left out of this build (flash-constrained images)
 #else
-    return detail::fastGroupOptim(robot, params, ws, q_now, w_T_obj_d, w_obstacles, out);
+    return detail::fastGroupOptim(robot, params, ws, q_now, w_T_obj_d, w_obstacles, shape, out);
 #endif
   }
 
 #if defined(COOP_PLANNER_NO_EULER_SOLVER)
   return Status::kInvalidArgument;  // Solver::kEuler left out of this build (flash-constrained)
 #else
-  detail::prepare(params, robot, w_obstacles, ws);
+  detail::prepare(params, shape, robot, w_obstacles, ws);
   const Transform<Scalar> b_T_obj_d = robot.w_T_b.inverse() * w_T_obj_d;
   const Scalar dt = params.dt_itr;
   const int steps = params.steps();

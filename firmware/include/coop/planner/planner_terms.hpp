@@ -77,17 +77,17 @@ void recordGrasp(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar, Model
   ws.jacobian_current = false;
 }
 
-/// Per-call constants and the obstacles moved into the robot's base frame.
+/// The constants of the parameters: the weights' factors, the diagonal
+/// flags and the joint limits. `shape`: gainShape(params).
 template <typename Scalar, typename Model>
-void prepare(const Params<Scalar, Model>& params, const RobotSetup<Scalar>& robot,
-             const ObstacleSet<Scalar, kMaxObstacles>& w_obstacles,
-             PlannerWorkspace<Scalar, Model>& ws) {
+void prepareGains(const Params<Scalar, Model>& params, const GainShape& shape,
+                  PlannerWorkspace<Scalar, Model>& ws) {
   // Their Cholesky factors (validated positive definite). Diagonal weights
   // (the paper's scalars) factor element-wise and whiten by a row scaling
   // instead of a triangular product: a property of the parameters, fixed for
   // the call.
-  ws.w1_diagonal = isDiagonal(params.W1);
-  ws.wobs_diagonal = isDiagonal(params.W_obs);
+  ws.w1_diagonal = shape.W1;
+  ws.wobs_diagonal = shape.W_obs;
   ws.L1t = upperCholeskyFactor(params.W1, ws.w1_diagonal);
   ws.Lobs_t = upperCholeskyFactor(params.W_obs, ws.wobs_diagonal);
   ws.Lobs_tK.noalias() = ws.Lobs_t * params.K_obs;
@@ -96,7 +96,7 @@ void prepare(const Params<Scalar, Model>& params, const RobotSetup<Scalar>& robo
   ws.q_obs_isotropic = (ws.Q_obs - Q_iso).cwiseAbs().maxCoeff() == Scalar(0);
   // Diagonal joint-space gains (the paper's scalars) turn three 7x7
   // matrix-vector products per step into element-wise ones.
-  ws.joint_terms_diagonal = isDiagonal(params.W3) && isDiagonal(params.K_mpb);
+  ws.joint_terms_diagonal = shape.W3 && shape.K_mpb;
   ws.w3_diagonal = params.W3.diagonal();
   ws.k_mpb_diagonal = params.K_mpb.diagonal();
   ws.W3_K_mpb = gainProduct(params.W3, params.K_mpb, ws.joint_terms_diagonal);
@@ -104,6 +104,24 @@ void prepare(const Params<Scalar, Model>& params, const RobotSetup<Scalar>& robo
     ws.q_lo(i) = Scalar(Model::kQMin[static_cast<std::size_t>(i)]);
     ws.q_hi(i) = Scalar(Model::kQMax[static_cast<std::size_t>(i)]);
   }
+}
+
+/// The tallies of weight switches and the stacked rows, cleared.
+template <typename Scalar, typename Model>
+void clearTerms(PlannerWorkspace<Scalar, Model>& ws) {
+  for (auto& a : ws.was_active) a.setZero();
+  ws.R.setZero();
+  ws.t.setZero();
+  ws.cost_offset.fill(Scalar(0));
+}
+
+/// Per-call constants (prepareGains) and the obstacles moved into the
+/// robot's base frame. `shape`: gainShape(params).
+template <typename Scalar, typename Model>
+void prepare(const Params<Scalar, Model>& params, const GainShape& shape,
+             const RobotSetup<Scalar>& robot, const ObstacleSet<Scalar, kMaxObstacles>& w_obstacles,
+             PlannerWorkspace<Scalar, Model>& ws) {
+  prepareGains(params, shape, ws);
   const Transform<Scalar> b_T_w = robot.w_T_b.inverse();
   for (int k = 0; k < PlannerWorkspace<Scalar, Model>::kSlots; ++k) {
     const auto slot = static_cast<std::size_t>(k);
@@ -124,10 +142,25 @@ void prepare(const Params<Scalar, Model>& params, const RobotSetup<Scalar>& robo
   ws.fixed_work = !(params.early_exit_qdot > Scalar(0));
   ws.visited_slots =
       ws.fixed_work ? PlannerWorkspace<Scalar, Model>::kSlots : static_cast<int>(w_obstacles.size);
-  for (auto& a : ws.was_active) a.setZero();
-  ws.R.setZero();
-  ws.t.setZero();
-  ws.cost_offset.fill(Scalar(0));
+  clearTerms(ws);
+}
+
+template <typename Scalar, typename Model>
+void prepare(const Params<Scalar, Model>& params, const RobotSetup<Scalar>& robot,
+             const ObstacleSet<Scalar, kMaxObstacles>& w_obstacles,
+             PlannerWorkspace<Scalar, Model>& ws) {
+  prepare(params, gainShape(params), robot, w_obstacles, ws);
+}
+
+/// A workspace prepared for one call switched to other parameters of the
+/// same call with the same early_exit_qdot (the fast solvers' gain-weighted
+/// ones and back): prepare() but for the obstacles, the grasp and the
+/// kinematics, which stay. `shape`: gainShape(params).
+template <typename Scalar, typename Model>
+void switchParams(const Params<Scalar, Model>& params, const GainShape& shape,
+                  PlannerWorkspace<Scalar, Model>& ws) {
+  prepareGains(params, shape, ws);
+  clearTerms(ws);
 }
 
 /// Position of POI index j at the current iterate (the object from ws.b_T_obj).

@@ -36,11 +36,11 @@ Status validateTransform(const Transform<Scalar>& T) {
 
 /// Symmetric (to rounding) and positive definite: the Cholesky factor of the
 /// lower triangle exists (checkedCholesky), with pivots no more than 1e6
-/// apart.
+/// apart. `diagonal`: isDiagonal(W), known already.
 template <typename Scalar, int N>
-bool isSymmetricPositiveDefinite(const Eigen::Matrix<Scalar, N, N>& W) {
+bool isSymmetricPositiveDefinite(const Eigen::Matrix<Scalar, N, N>& W, bool diagonal) {
   if (!W.allFinite()) return false;
-  if (isDiagonal(W)) {  // the factor's diagonal is the square root of W's
+  if (diagonal) {  // the factor's diagonal is the square root of W's
     const Eigen::Matrix<Scalar, N, 1> w = W.diagonal();
     return w.minCoeff() > Scalar(0) &&
            std::sqrt(w.maxCoeff()) / std::sqrt(w.minCoeff()) < Scalar(1e6);
@@ -54,20 +54,27 @@ bool isSymmetricPositiveDefinite(const Eigen::Matrix<Scalar, N, N>& W) {
   return d.minCoeff() > Scalar(0) && d.maxCoeff() / d.minCoeff() < Scalar(1e6);
 }
 
+template <typename Scalar, int N>
+bool isSymmetricPositiveDefinite(const Eigen::Matrix<Scalar, N, N>& W) {
+  return W.allFinite() && isSymmetricPositiveDefinite(W, isDiagonal(W));
+}
+
 /// The fast solver minimises a potential whose gradient is b of Eq. (10). It
 /// exists for the smooth law (the paper's law has no continuous gradient) when
 /// W1 K_trp is symmetric with no position/rotation coupling and a scalar
 /// rotation block, W_obs K_obs is a multiple of the identity and W3 K_mpb is
 /// symmetric: true for the paper's scalar gains. Also 1 <= fast_iterations <= cap.
+/// `shape`: gainShape(p), known already.
 template <typename Scalar, typename Model>
-bool fastSolverApplies(const Params<Scalar, Model>& p) {
+bool fastSolverApplies(const Params<Scalar, Model>& p, const GainShape& shape) {
   if (p.obstacle_law != ObstacleLaw::kSmooth) return false;
   if (p.fast_iterations < 1 || p.fast_iterations > kMaxFastIterations) return false;
   const auto close = [](auto a, auto b) {
     const Scalar scale = std::max(Scalar(1), b.cwiseAbs().maxCoeff());
     return (a - b).cwiseAbs().maxCoeff() <= Scalar(1e-5) * scale;
   };
-  const Mat6<Scalar> C1 = gainProduct(p.W1, p.K_trp);
+  const bool c1_known_diagonal = shape.W1 && shape.K_trp;
+  const Mat6<Scalar> C1 = gainProduct(p.W1, p.K_trp, c1_known_diagonal);
   Mat6<Scalar> C1_expected = Mat6<Scalar>::Zero();
   C1_expected.template topLeftCorner<3, 3>() = C1.template topLeftCorner<3, 3>();
   C1_expected.template bottomRightCorner<3, 3>() =
@@ -75,16 +82,25 @@ bool fastSolverApplies(const Params<Scalar, Model>& p) {
   // Transposes as expressions, not copies: on the M7 every 6x6 or 7x7
   // temporary here is a stack slot of its own under localOptim's frame.
   if (!close(C1, C1_expected) || !close(C1, C1.transpose())) return false;
-  if (!isSymmetricPositiveDefinite(C1)) return false;
+  if (!isSymmetricPositiveDefinite(C1, c1_known_diagonal || isDiagonal(C1))) return false;
   const Mat3<Scalar> Co = p.W_obs * p.K_obs;
   if (!close(Co, Mat3<Scalar>((Co.trace() / Scalar(3)) * Mat3<Scalar>::Identity()))) return false;
   if (!(Co.trace() > Scalar(0))) return false;
-  const Eigen::Matrix<Scalar, Model::kDof, Model::kDof> C3 = gainProduct(p.W3, p.K_mpb);
-  return close(C3, C3.transpose()) && isSymmetricPositiveDefinite(C3);
+  const bool c3_known_diagonal = shape.W3 && shape.K_mpb;
+  const Eigen::Matrix<Scalar, Model::kDof, Model::kDof> C3 =
+      gainProduct(p.W3, p.K_mpb, c3_known_diagonal);
+  return close(C3, C3.transpose()) &&
+         isSymmetricPositiveDefinite(C3, c3_known_diagonal || isDiagonal(C3));
 }
 
 template <typename Scalar, typename Model>
-Status validateParams(const Params<Scalar, Model>& p) {
+bool fastSolverApplies(const Params<Scalar, Model>& p) {
+  return fastSolverApplies(p, gainShape(p));
+}
+
+/// The checks of Params; `shape` := gainShape(p) where the entries are finite.
+template <typename Scalar, typename Model>
+Status validateParams(const Params<Scalar, Model>& p, GainShape& shape) {
   const bool finite = p.K_trp.allFinite() && p.W1.allFinite() && p.K_obs.allFinite() &&
                       p.W_obs.allFinite() && std::isfinite(p.r_obs) && p.K_mpb.allFinite() &&
                       p.W3.allFinite() && std::isfinite(p.T_itr) && std::isfinite(p.dt_itr) &&
@@ -93,8 +109,10 @@ Status validateParams(const Params<Scalar, Model>& p) {
                       std::isfinite(p.W_lim) && std::isfinite(p.damping_sigma) &&
                       std::isfinite(p.q_tolerance) && std::isfinite(p.early_exit_qdot);
   if (!finite) return Status::kNonFinite;
-  if (!isSymmetricPositiveDefinite(p.W1) || !isSymmetricPositiveDefinite(p.W_obs) ||
-      !isSymmetricPositiveDefinite(p.W3)) {
+  shape = gainShape(p);
+  if (!isSymmetricPositiveDefinite(p.W1, shape.W1) ||
+      !isSymmetricPositiveDefinite(p.W_obs, shape.W_obs) ||
+      !isSymmetricPositiveDefinite(p.W3, shape.W3)) {
     return Status::kNotPositiveDefinite;
   }
   if (!(p.dt_itr > Scalar(0)) || !(p.T_itr >= p.dt_itr) ||
@@ -110,7 +128,7 @@ Status validateParams(const Params<Scalar, Model>& p) {
     return Status::kInvalidArgument;
   }
   if (p.solver != Solver::kEuler && p.solver != Solver::kFast) return Status::kInvalidArgument;
-  if (p.solver == Solver::kFast && !fastSolverApplies(p)) return Status::kInvalidArgument;
+  if (p.solver == Solver::kFast && !fastSolverApplies(p, shape)) return Status::kInvalidArgument;
   for (int i = 0; i < Model::kDof; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (p.q_mpb(i) < Scalar(Model::kQMin[k]) || p.q_mpb(i) > Scalar(Model::kQMax[k])) {
@@ -118,6 +136,12 @@ Status validateParams(const Params<Scalar, Model>& p) {
     }
   }
   return Status::kOk;
+}
+
+template <typename Scalar, typename Model>
+Status validateParams(const Params<Scalar, Model>& p) {
+  GainShape shape;
+  return validateParams(p, shape);
 }
 
 /// Finite and inside the position limits widened by `tolerance` [rad].
@@ -162,11 +186,12 @@ inline Status firstError(std::initializer_list<Status> statuses) {
 /// The input checks of a planner call (localOptim, groupOptim): the
 /// parameters, the robot's set-up, q_now within the limits (to the
 /// tolerance), the target pose and the obstacles.
+/// `shape`: gainShape(params), for the solver, where the parameters are valid.
 template <typename Scalar, typename Model, std::size_t kCapacity>
 Status validatePlannerCall(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
                            const JointVector<Scalar, Model>& q_now, const Transform<Scalar>& target,
-                           const ObstacleSet<Scalar, kCapacity>& obstacles) {
-  return firstError({validateParams(params), validateSetup(robot),
+                           const ObstacleSet<Scalar, kCapacity>& obstacles, GainShape& shape) {
+  return firstError({validateParams(params, shape), validateSetup(robot),
                      validateJoints<Scalar, Model>(q_now, params.q_tolerance),
                      validateTransform(target), validateObstacles(obstacles)});
 }
