@@ -9,18 +9,14 @@
 #include "coop/kinematics.hpp"
 #include "support/models.hpp"
 #include "support/random_joints.hpp"
+#include "support/test_grasp.hpp"
 
 namespace coop {
 namespace {
 
 constexpr int kSamples = 200;
 
-Transform<double> testGrasp() {
-  Transform<double> ee_T_obj;
-  ee_T_obj.R = expSO3(Vec3<double>(0.3, -0.2, 0.5));
-  ee_T_obj.p = Vec3<double>(0.17, 0.02, -0.05);
-  return ee_T_obj;
-}
+using test::testGrasp;
 
 template <typename Model>
 JointVector<double, Model> randomDirection(std::mt19937& rng) {
@@ -40,6 +36,22 @@ Vec3<double> attachedPoint(const JointVector<double, Model>& q, int last_joint,
   return data.frames[static_cast<std::size_t>(last_joint)].act(p_local);
 }
 
+/// A random configuration's kinematics and the sums of a random direction.
+template <typename Model>
+struct Sample {
+  KinematicsData<double, Model> data;
+  JointVector<double, Model> q;
+  JointVector<double, Model> dq;
+  DirectionalMotion<double, Model> m;
+
+  explicit Sample(std::mt19937& rng, bool unit_direction = false)
+      : q(test::randomJoints<Model>(rng)), dq(randomDirection<Model>(rng)) {
+    if (unit_direction) dq.normalize();
+    forwardKinematics(data, q);
+    directionalMotion(data, dq, m);
+  }
+};
+
 template <typename Model>
 class DirectionalMotionTest : public ::testing::Test {};
 TYPED_TEST_SUITE(DirectionalMotionTest, test::AllModels, test::ModelName);
@@ -47,19 +59,16 @@ TYPED_TEST_SUITE(DirectionalMotionTest, test::AllModels, test::ModelName);
 TYPED_TEST(DirectionalMotionTest, VelocityIsTheJacobianTimesTheDirection) {
   using Model = TypeParam;
   std::mt19937 rng(3);
-  KinematicsData<double, Model> data;
-  DirectionalMotion<double, Model> m;
   for (const Poi poi : kAllPois) {
     double worst = 0.0;
     for (int n = 0; n < kSamples; ++n) {
-      forwardKinematics(data, test::randomJoints<Model>(rng));
-      const JointVector<double, Model> dq = randomDirection<Model>(rng);
-      directionalMotion(data, dq, m);
+      const Sample<Model> s(rng);
+      const auto& m = s.m;
       const int last = poiLastJoint<Model>(poi);
-      const Vec3<double> p = poiPosition(data, testGrasp(), poi);
+      const Vec3<double> p = poiPosition(s.data, testGrasp(), poi);
       Jacobian<double, Model> J;
-      pointJacobian(data, last, p, J);
-      const Vec6<double> twist = J * dq;
+      pointJacobian(s.data, last, p, J);
+      const Vec6<double> twist = J * s.dq;
       const std::size_t k = static_cast<std::size_t>(last - 1);
       worst = std::max(
           worst, (pointMotion(m, last, p).v - twist.template head<3>()).cwiseAbs().maxCoeff());
@@ -73,23 +82,19 @@ TYPED_TEST(DirectionalMotionTest, SecondDerivativeIsTheContractedJacobianDerivat
   using Model = TypeParam;
   std::mt19937 rng(5);
   std::normal_distribution<double> normal(0.0, 1.0);
-  KinematicsData<double, Model> data;
-  DirectionalMotion<double, Model> m;
   for (const Poi poi : kAllPois) {
     double worst = 0.0;
     for (int n = 0; n < kSamples; ++n) {
-      forwardKinematics(data, test::randomJoints<Model>(rng));
-      const JointVector<double, Model> dq = randomDirection<Model>(rng);
-      directionalMotion(data, dq, m);
+      const Sample<Model> s(rng);
       const int last = poiLastJoint<Model>(poi);
-      const Vec3<double> p = poiPosition(data, testGrasp(), poi);
+      const Vec3<double> p = poiPosition(s.data, testGrasp(), poi);
       const Vec3<double> y_v(normal(rng), normal(rng), normal(rng));
       const Vec3<double> y_w(normal(rng), normal(rng), normal(rng));
       JointMatrix<double, Model> C;
-      contractedJacobianDerivative(data, last, p, y_v, y_w, C);
-      const double expected = dq.dot(C * dq);
-      const double got =
-          y_v.dot(pointMotion(m, last, p).a) + y_w.dot(m.alpha[static_cast<std::size_t>(last - 1)]);
+      contractedJacobianDerivative(s.data, last, p, y_v, y_w, C);
+      const double expected = s.dq.dot(C * s.dq);
+      const double got = y_v.dot(pointMotion(s.m, last, p).a) +
+                         y_w.dot(s.m.alpha[static_cast<std::size_t>(last - 1)]);
       worst = std::max(worst, std::abs(got - expected) / (1.0 + std::abs(expected)));
     }
     EXPECT_LT(worst, 1e-12) << toString(poi);
@@ -100,19 +105,18 @@ TYPED_TEST(DirectionalMotionTest, SecondDerivativeMatchesCentralDifferencesAlong
   using Model = TypeParam;
   constexpr double h = 1e-4;
   std::mt19937 rng(9);
-  KinematicsData<double, Model> data;
   KinematicsData<double, Model> plus;
   KinematicsData<double, Model> minus;
-  DirectionalMotion<double, Model> m;
   for (const Poi poi : kAllPois) {
     double worst_a = 0.0;
     double worst_alpha = 0.0;
     for (int n = 0; n < kSamples; ++n) {
-      const JointVector<double, Model> q = test::randomJoints<Model>(rng);
-      forwardKinematics(data, q);
       // A unit direction: the differences' truncation error scales with |dq|^4.
-      const JointVector<double, Model> dq = randomDirection<Model>(rng).normalized();
-      directionalMotion(data, dq, m);
+      const Sample<Model> s(rng, true);
+      const JointVector<double, Model>& q = s.q;
+      const JointVector<double, Model>& dq = s.dq;
+      const KinematicsData<double, Model>& data = s.data;
+      const DirectionalMotion<double, Model>& m = s.m;
       const int last = poiLastJoint<Model>(poi);
       const Vec3<double> p = poiPosition(data, testGrasp(), poi);
       const Vec3<double> p_local = data.frames[static_cast<std::size_t>(last)].inverse().act(p);

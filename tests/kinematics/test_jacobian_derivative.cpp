@@ -7,6 +7,7 @@
 #include "coop/kinematics.hpp"
 #include "support/models.hpp"
 #include "support/random_joints.hpp"
+#include "support/test_grasp.hpp"
 
 namespace coop {
 namespace {
@@ -14,12 +15,7 @@ namespace {
 constexpr int kSamples = 200;
 constexpr double kStep = 1e-6;
 
-Transform<double> testGrasp() {
-  Transform<double> ee_T_obj;
-  ee_T_obj.R = expSO3(Vec3<double>(0.3, -0.2, 0.5));
-  ee_T_obj.p = Vec3<double>(0.17, 0.02, -0.05);
-  return ee_T_obj;
-}
+using test::testGrasp;
 
 /// The full 6-row Jacobian of a POI (object: all joints, others their last joint).
 template <typename Model>

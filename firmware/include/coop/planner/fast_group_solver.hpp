@@ -28,7 +28,9 @@
 //     lambda = -(J J^T)^-1 J Theta, the curve's unit tangent z (null vector of
 //     J), the slope g = dP/ds = -z^T Theta and the curvature c = z^T W z of
 //     the Lagrangian along z (W = -d(Theta + J^T lambda)/dq at fixed lambda,
-//     exactly: potential_hessian.hpp and the Jacobian derivative of J_obj). The
+//     exactly, contracted with z as it is computed rather than formed:
+//     groupCurvature in potential_hessian.hpp, from each point's second
+//     derivative along z, kinematics/directional_motion.hpp). The
 //     step s z is the 1-D Newton step -g / c, or a full trust-region step
 //     downhill where c <= 0, at most kFastGroupTrustRegion rad per joint.
 //  3. Line search: trial points at fractions fastGroupFraction of the step,

@@ -107,17 +107,29 @@ Scalar obstacleCurvature(const Params<Scalar, Model>& p, const PlannerWorkspace<
   return -(motion.v.dot(G * (M * motion.v)) + (G * D).dot(motion.a));
 }
 
+/// The limit terms' part of H at q, which is diagonal: W_lim K_lim (g(u_lo) +
+/// g(u_hi)) per joint. Out of line with COOP_PLANNER_NOINLINE: one copy for
+/// the Hessian and the curvature (the M7 image's flash).
+template <typename Scalar, typename Model>
+COOP_PLANNER_NOINLINE JointVector<Scalar, Model> limitHessianDiagonal(
+    const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
+    const JointVector<Scalar, Model>& q) {
+  JointVector<Scalar, Model> d;
+  const Scalar m = p.limit_margin;
+  for (int i = 0; i < Model::kDof; ++i) {
+    const Scalar u_lo = (ws.q_lo(i) + m - q(i)) / m;
+    const Scalar u_hi = (q(i) - (ws.q_hi(i) - m)) / m;
+    d(i) = p.W_lim * p.K_lim * (limitCurvature(u_lo) + limitCurvature(u_hi));
+  }
+  return d;
+}
+
 /// H += the joint-space and limit terms' part at q.
 template <typename Scalar, typename Model>
 void addJointHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
                      const JointVector<Scalar, Model>& q, JointMatrix<Scalar, Model>& H) {
   H += ws.W3_K_mpb;  // p.W3 * p.K_mpb, from prepare
-  const Scalar m = p.limit_margin;
-  for (int i = 0; i < Model::kDof; ++i) {
-    const Scalar u_lo = (ws.q_lo(i) + m - q(i)) / m;
-    const Scalar u_hi = (q(i) - (ws.q_hi(i) - m)) / m;
-    H(i, i) += p.W_lim * p.K_lim * (limitCurvature(u_lo) + limitCurvature(u_hi));
-  }
+  H.diagonal() += limitHessianDiagonal(p, ws, q);
 }
 
 /// dq^T H dq for the joint-space and limit terms' part of H at q.
@@ -125,12 +137,8 @@ template <typename Scalar, typename Model>
 Scalar jointCurvature(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
                       const JointVector<Scalar, Model>& q, const JointVector<Scalar, Model>& dq) {
   Scalar c = dq.dot(ws.W3_K_mpb * dq);
-  const Scalar m = p.limit_margin;
-  for (int i = 0; i < Model::kDof; ++i) {
-    const Scalar u_lo = (ws.q_lo(i) + m - q(i)) / m;
-    const Scalar u_hi = (q(i) - (ws.q_hi(i) - m)) / m;
-    c += p.W_lim * p.K_lim * (limitCurvature(u_lo) + limitCurvature(u_hi)) * dq(i) * dq(i);
-  }
+  const JointVector<Scalar, Model> limit = limitHessianDiagonal(p, ws, q);
+  for (int i = 0; i < Model::kDof; ++i) c += limit(i) * dq(i) * dq(i);
   return c;
 }
 
