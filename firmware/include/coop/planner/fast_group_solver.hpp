@@ -70,7 +70,8 @@
 //
 // Cost, the same for every input: the approach steps, min(params.fast_iterations,
 // kFastGroupIterations) iterations that each evaluate the same terms (the
-// system and its exact Hessian at q, every trial with its restoration), and
+// system and its exact curvature along the curve at q, every trial with its
+// restoration), and
 // the polish steps with every fraction and the Euler step evaluated. Only
 // early_exit_qdot > 0 shortens it (the approach takes the same time in
 // kFastGroupShortApproachSteps longer steps where that ends undamped, the

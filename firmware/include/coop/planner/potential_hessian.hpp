@@ -15,7 +15,10 @@
 //               (1 beyond the margin's depth, 0 outside the margin).
 // Exact where P is twice differentiable: everywhere except on the band's edges
 // and the limit margin's edges, where h'' jumps (h' does not, so the Hessian
-// is continuous there).
+// is continuous there). GroupOptim's steps along its constraint curve need
+// only the curvature z^T H z along one direction: groupCurvature gives it
+// from the same terms contracted with z as they are computed
+// (kinematics/directional_motion.hpp), without forming H.
 
 #include "coop/kinematics/directional_motion.hpp"
 #include "coop/kinematics/jacobian_derivative.hpp"
