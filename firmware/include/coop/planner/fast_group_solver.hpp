@@ -402,21 +402,6 @@ COOP_PLANNER_NOINLINE Scalar fastGroupTangent(PlannerWorkspace<Scalar, Model>& w
   return residual;
 }
 
-/// Step 3's curvature z^T W z of P along the curve at q, W the Lagrangian's
-/// Hessian at fixed lambda, -d(Theta + J^T lambda)/dq, exactly, contracted
-/// with z as it is computed (groupCurvature: directional_motion.hpp), not
-/// formed. ws as fastGroupTangent left it. Out of line with
-/// COOP_PLANNER_NOINLINE (its directional sums are then on the stack only
-/// while it runs).
-template <typename Scalar, typename Model>
-COOP_PLANNER_NOINLINE Scalar fastGroupCurvature(const Params<Scalar, Model>& pe,
-                                                PlannerWorkspace<Scalar, Model>& ws,
-                                                const JointVector<Scalar, Model>& q,
-                                                const Vec6<Scalar>& lambda,
-                                                const JointVector<Scalar, Model>& z) {
-  return groupCurvature(pe, ws, q, lambda, z);
-}
-
 /// One Newton iteration of fastGroupOptim along the constraint (its step 3):
 /// moves q and P to the accepted trial. Returns false where the early exit
 /// stops. A function of its own so that its locals leave the stack before the
@@ -438,7 +423,9 @@ COOP_PLANNER_NOINLINE bool fastGroupIteration(const RobotSetup<Scalar>& robot,
   // damping: the curve's steps use neither).
   (void)groupSystem(robot, pe, params, ws, q, b_T_obj_d, result.convergence.switches, false);
   const Scalar residual = fastGroupTangent(ws, result, z, lambda, slope);
-  const Scalar curvature = fastGroupCurvature(pe, ws, q, lambda, z);
+  // Step 3's curvature z^T W z along the curve, W the Lagrangian's Hessian
+  // at fixed lambda, exactly (groupCurvature).
+  const Scalar curvature = groupCurvature(pe, ws, q, lambda, z);
   // The early exit stops only at a minimum along the curve: at a maximum
   // (curvature <= 0) the residual is as small, but the Euler flow leaves it
   // (measured: the paper's set-up, elbow obstacle at +(0.10, 0, 0.15), robot

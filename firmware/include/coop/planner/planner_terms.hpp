@@ -63,6 +63,13 @@ bool sameBits(const Eigen::DenseBase<Derived>& a, const Eigen::DenseBase<Derived
   return true;
 }
 
+/// The kinematics in ws are no longer taken for any joints' (evaluatePose).
+template <typename Scalar, typename Model>
+void forgetKinematics(PlannerWorkspace<Scalar, Model>& ws) {
+  ws.pose_current = false;
+  ws.jacobian_current = false;
+}
+
 /// The grasp of the kinematics in ws: prepare() records robot's, and forgets
 /// the kinematics where it differs from the last one's. Every evaluation
 /// until the next prepare() is for the robot prepared with.
@@ -73,8 +80,7 @@ void recordGrasp(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar, Model
     return;
   }
   ws.kin_ee_T_obj = robot.ee_T_obj;
-  ws.pose_current = false;
-  ws.jacobian_current = false;
+  forgetKinematics(ws);
 }
 
 /// The constants of the parameters: the weights' factors, the diagonal
@@ -203,7 +209,7 @@ void evaluateKinematics(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar
   if (!ws.fixed_work && ws.jacobian_current && sameBits(q, ws.kin_q)) return;
   evaluatePose(robot, ws, q);
   pointJacobian(ws.kin, Model::kDof, ws.b_T_obj.p, ws.J_obj);
-  ws.jacobian_current = true;
+  ws.jacobian_current = ws.pose_current;  // never without the pose (fixed work: neither)
 }
 
 /// Law (5)-(6), or the smooth law, for POI j against every obstacle slot:

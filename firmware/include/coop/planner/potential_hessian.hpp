@@ -97,15 +97,18 @@ void addObstacleHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<S
   H -= C;
 }
 
-/// dq^T (the obstacle terms' part of H) dq for the POI at x whose motion
-/// along dq is `motion` (directional_motion.hpp): -(v^T G M v + (G D) . a),
-/// the same terms as addObstacleHessian's contracted with dq twice.
+/// dq^T (the obstacle terms' part of H) dq for the POI at x, moved by joints
+/// 1..last_joint, with the sums m of dq (directional_motion.hpp):
+/// -(v^T G M v + (G D) . a), the same terms as addObstacleHessian's
+/// contracted with dq twice.
 template <typename Scalar, typename Model>
 Scalar obstacleCurvature(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
-                         const Vec3<Scalar>& x, const PointMotion<Scalar>& motion) {
+                         const Vec3<Scalar>& x, int last_joint,
+                         const DirectionalMotion<Scalar, Model>& m) {
   Mat3<Scalar> M;
   Vec3<Scalar> D;
   if (!obstacleHessianMoments(p, ws, x, M, D) && !ws.fixed_work) return Scalar(0);
+  const PointMotion<Scalar> motion = pointMotion(m, last_joint, x);
   const Mat3<Scalar> G = p.W_obs * p.K_obs;
   return -(motion.v.dot(G * (M * motion.v)) + (G * D).dot(motion.a));
 }
@@ -148,18 +151,22 @@ Scalar jointCurvature(const Params<Scalar, Model>& p, const PlannerWorkspace<Sca
 /// dq^T (groupHessian - C(lambda)) dq at q, C(lambda) = d(J_obj^T lambda)/dq:
 /// the curvature along dq of GroupOptim's Lagrangian at fixed lambda, in
 /// O(kDof) per POI (directional_motion.hpp) instead of the full Hessian's
-/// O(kDof^2). Precondition as groupHessian.
+/// O(kDof^2). Precondition as groupHessian. Out of line with
+/// COOP_PLANNER_NOINLINE: its directional sums are on the stack only while it
+/// runs.
 template <typename Scalar, typename Model>
-Scalar groupCurvature(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
-                      const JointVector<Scalar, Model>& q, const Vec6<Scalar>& lambda,
-                      const JointVector<Scalar, Model>& dq) {
+COOP_PLANNER_NOINLINE Scalar groupCurvature(const Params<Scalar, Model>& p,
+                                            const PlannerWorkspace<Scalar, Model>& ws,
+                                            const JointVector<Scalar, Model>& q,
+                                            const Vec6<Scalar>& lambda,
+                                            const JointVector<Scalar, Model>& dq) {
   DirectionalMotion<Scalar, Model> m;
   directionalMotion(ws.kin, dq, m);
   Scalar c = jointCurvature(p, ws, q, dq);
   for (int j = kGroupFirstPoi; j < kPoiCount; ++j) {
     const int last = poiLastJoint<Model>(kAllPois[static_cast<std::size_t>(j)]);
     const Vec3<Scalar> x = poiAt(ws, j);
-    c += obstacleCurvature(p, ws, x, pointMotion(m, last, x));
+    c += obstacleCurvature(p, ws, x, last, m);
   }
   const PointMotion<Scalar> object = pointMotion(m, Model::kDof, ws.b_T_obj.p);
   const Vec3<Scalar> alpha = m.alpha[static_cast<std::size_t>(Model::kDof - 1)];

@@ -60,7 +60,7 @@ SelfMotionLimit<Scalar> limitSelfMotion(const RobotSetup<Scalar>& robot,
   using Joints = JointVector<Scalar, Model>;
   SelfMotionLimit<Scalar> out;
   if (!(params.self_motion_rate > Scalar(0))) return out;
-  ws.pose_current = false;  // the kinematics in ws may be another robot's
+  detail::forgetKinematics(ws);  // the kinematics in ws may be another robot's
 
   // The target: q_ref's object pose. q0: q_prev moved onto it across the
   // self-motion (the object's motion, nothing else).

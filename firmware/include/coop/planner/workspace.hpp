@@ -35,9 +35,10 @@ struct PlannerWorkspace {
   KinematicsData<Scalar, Model> kin;
   Transform<Scalar> b_T_obj;      ///< object pose at the iterate (base frame)
   Jacobian<Scalar, Model> J_obj;  ///< 6 x kDof
-  /// The joints kin and b_T_obj (and J_obj, where jacobian_current) were last
-  /// evaluated at, for the grasp kin_ee_T_obj (evaluatePose; prepare() clears
-  /// both flags where the grasp changes).
+  /// The joints kin and b_T_obj (and J_obj, where jacobian_current, which
+  /// implies pose_current) were last evaluated at, for the grasp
+  /// kin_ee_T_obj (evaluatePose; prepare() forgets them where the grasp
+  /// changes). Only kept where the work need not be fixed.
   Joints kin_q = Joints::Zero();
   Transform<Scalar> kin_ee_T_obj{};
   bool pose_current = false;
