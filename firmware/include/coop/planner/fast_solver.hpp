@@ -28,7 +28,15 @@
 //  - trial points at increasing fractions of the step, clamped to the position
 //    limits: the longest that decreases P enough (Armijo) while P has been
 //    falling along the trials before it (a rise marks a hump of P the flow
-//    would not cross).
+//    would not cross). In a Gauss-Newton iteration the trials follow the
+//    flow of P's quadratic model instead of its tangent (flowTrialStep: one
+//    implicit Euler step (H + A_e / t)^-1 b to the time t at which the
+//    tangent's trial is that fraction of the step), wherever H + A_e / t is
+//    positive definite and the step stays in the trust region: where P rises
+//    steeply along the tangent the flow's curve goes on down its valley.
+//    Measured: on paper_obstacles 10 iterations instead of 14; on 3,000
+//    random robots the same number land where the Euler flow settles, and
+//    more with fewer iterations (CONVERGENCE.md (n)).
 // Measured on 200 random robots (test_newton_accuracy, CONVERGENCE.md): all
 // land on the point where a long Euler run settles, to 1e-8 rad; on 3,000
 // more, 2,991 of 2,997 (the others start where the flow passes close to a
@@ -38,7 +46,7 @@
 // Eq. 11). groupResidual below is its KKT residual, shared with the tests.
 //
 // Cost (LocalOptim): every iteration evaluates the same terms (the system, its
-// Hessian, kFastTrials trial points), params.fast_iterations times,
+// Hessian, kFastTrials trial points and their flow steps), params.fast_iterations times,
 // so the instruction count does not depend on the input unless early_exit_qdot
 // > 0 stops it (then at the first iterate whose residual |b| or |F| is below it
 // and where P curves upwards: H positive definite, or, along GroupOptim's
@@ -75,6 +83,33 @@ template <typename Scalar>
 inline constexpr Scalar kFastTrustRegion = Scalar(0.25);
 template <typename Scalar>
 inline constexpr Scalar kFastRadiusShrink = Scalar(8);
+
+/// A Gauss-Newton iteration's trial at time t of P's local flow: one
+/// implicit Euler step of the flow of P's quadratic model in A_e's metric,
+/// A_e d' = b - H d from d = 0, i.e. d = (H + A_e / t)^-1 b (H and A_e: only
+/// their lower triangles are read). For small t it is t A_e^-1 b, the
+/// Gauss-Newton step's fraction. Where P rises steeply along that tangent
+/// (a stiff direction of H that A_e underestimates) the implicit step damps
+/// it and follows the valley the flow turns into, so the walk along the
+/// trials goes farther before P rises. Returns false where H + A_e / t is not
+/// safely positive definite (the model's flow leaves along a direction of
+/// negative curvature) or the step leaves the trust region (|d| > radius
+/// in some joint): the trial is then the tangent's. Out of line with
+/// COOP_PLANNER_NOINLINE: one copy of the factorisation's code in the images.
+template <typename Scalar, int N>
+COOP_PLANNER_NOINLINE bool flowTrialStep(const Eigen::Matrix<Scalar, N, N>& H,
+                                         const Eigen::Matrix<Scalar, N, N>& A,
+                                         const Eigen::Matrix<Scalar, N, 1>& b, Scalar t,
+                                         Scalar radius, Eigen::Matrix<Scalar, N, 1>& d) {
+  Eigen::Matrix<Scalar, N, N> M;
+  const Scalar rate = Scalar(1) / t;
+  for (int j = 0; j < N; ++j) {
+    for (int i = j; i < N; ++i) M(i, j) = H(i, j) + rate * A(i, j);
+  }
+  bool modified = false;
+  d = modifiedNewtonSolve<Scalar, N>(M, b, modified);
+  return !modified && d.allFinite() && d.cwiseAbs().maxCoeff() <= radius;
+}
 
 /// The first iterations of LocalOptim, in which a Hessian that is not
 /// positive definite gets the Gauss-Newton step (the flow's direction) rather
@@ -302,6 +337,8 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     const Joints& direction = newton ? d_newton : d_gauss;
     const Scalar longest = direction.cwiseAbs().maxCoeff();
     const Joints step = longest > radius ? Joints((radius / longest) * direction) : direction;
+    // The time of the flow at which the Gauss-Newton step is `step`.
+    const Scalar step_time = longest > radius ? radius / longest : Scalar(1);
     const Scalar slack = Scalar(16) * eps * std::max(Scalar(1), std::abs(P));
     const bool resolved = b0.dot(step) > Scalar(100) * slack;
     Joints next = q;
@@ -311,7 +348,18 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     bool falling = true;
     for (int k = 0; k < kFastTrials; ++k) {
       const Scalar alpha = fastTrialLength<Scalar>(k);
-      const Joints free = q + alpha * step;
+      Joints move = alpha * step;
+      // A Gauss-Newton iteration's trials follow the model's flow
+      // (flowTrialStep) wherever it stays positive definite and inside the
+      // trust region. The fixed work evaluates it in every iteration, so
+      // that every iteration costs the same.
+      if (!newton || ws.fixed_work) {
+        Joints flow;
+        const bool follows =
+            flowTrialStep<Scalar, kDof>(H, ws.A, b0, alpha * step_time, radius, flow);
+        move = !newton && follows ? flow : move;
+      }
+      const Joints free = q + move;
       const Joints trial = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
       const Scalar Pt = potential(robot, pe, ws, trial, b_T_goal, 0, true);
       falling = falling && std::isfinite(Pt) && Pt <= previous + slack;
