@@ -28,12 +28,13 @@
 //  - trial points at increasing fractions of the step, clamped to the position
 //    limits: the longest that decreases P enough (Armijo) while P has been
 //    falling along the trials before it (a rise marks a hump of P the flow
-//    would not cross). In a Gauss-Newton iteration the trials follow the
-//    flow of P's quadratic model instead of its tangent (flowTrialStep: one
-//    implicit Euler step (H + A_e / t)^-1 b to the time t at which the
-//    tangent's trial is that fraction of the step), wherever H + A_e / t is
-//    positive definite and the step stays in the trust region: where P rises
-//    steeply along the tangent the flow's curve goes on down its valley.
+//    would not cross). In a Gauss-Newton iteration of the first
+//    kFastFlowIterations the trials follow the flow of P's quadratic model
+//    instead of its tangent (flowTrialStep: one implicit Euler step
+//    (H + A_e / t)^-1 b to the time t at which the tangent's trial is that
+//    fraction of the step), wherever H + A_e / t is positive definite and
+//    the step stays in the trust region: where P rises steeply along the
+//    tangent the flow's curve goes on down its valley.
 //    Measured: on paper_obstacles 10 iterations instead of 14; on 3,000
 //    random robots the same number land where the Euler flow settles, and
 //    more with fewer iterations (CONVERGENCE.md (n)).
@@ -109,6 +110,16 @@ COOP_PLANNER_NOINLINE bool flowTrialStep(const Eigen::Matrix<Scalar, N, N>& H,
   bool modified = false;
   d = modifiedNewtonSolve<Scalar, N>(M, b, modified);
   return !modified && d.allFinite() && d.cwiseAbs().maxCoeff() <= radius;
+}
+
+/// Makes the compiler materialise `value`, as Google Benchmark's
+/// DoNotOptimize does: the fixed work evaluates steps whose result a select
+/// then drops, and a computation without other effects would otherwise be
+/// dropped with it (GCC did so for flowTrialStep on the host, where the
+/// cycle's count then depended on the input by 2.2 %).
+template <typename T>
+[[gnu::always_inline]] inline void keepEvaluated(const T& value) {
+  asm volatile("" : : "r"(&value) : "memory");
 }
 
 /// The first iterations of LocalOptim, in which a Hessian that is not
@@ -349,15 +360,18 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     for (int k = 0; k < kFastTrials; ++k) {
       const Scalar alpha = fastTrialLength<Scalar>(k);
       Joints move = alpha * step;
-      // A Gauss-Newton iteration's trials follow the model's flow
-      // (flowTrialStep) wherever it stays positive definite and inside the
-      // trust region. The fixed work evaluates it in every iteration, so
-      // that every iteration costs the same.
-      if (!newton || ws.fixed_work) {
+      // A Gauss-Newton iteration's trials in the first kFastFlowIterations
+      // follow the model's flow (flowTrialStep) wherever it stays positive
+      // definite and inside the trust region; later ones (after an iteration
+      // that took no trial, with the radius cut) keep the tangent. The fixed
+      // work evaluates the flow in each of the first iterations, so that
+      // every call costs the same.
+      if (it < kFastFlowIterations && (!newton || ws.fixed_work)) {
         Joints flow;
         const bool follows =
             flowTrialStep<Scalar, kDof>(H, ws.A, b0, alpha * step_time, radius, flow);
         move = !newton && follows ? flow : move;
+        keepEvaluated(flow);
       }
       const Joints free = q + move;
       const Joints trial = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);

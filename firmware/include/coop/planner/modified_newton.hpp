@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "coop/kinematics/types.hpp"
+#include "coop/planner/cholesky.hpp"  // COOP_UNROLL
 
 namespace coop::detail {
 
@@ -28,24 +29,33 @@ Eigen::Matrix<Scalar, N, 1> modifiedNewtonSolve(const Eigen::Matrix<Scalar, N, N
   const Scalar delta = Scalar(1e-6) * std::max(H.diagonal().cwiseAbs().maxCoeff(),
                                                std::numeric_limits<Scalar>::min());
   modified = false;
+  COOP_UNROLL
   for (int j = 0; j < N; ++j) {
     Scalar dj = H(j, j);
+    COOP_UNROLL
     for (int k = 0; k < j; ++k) dj -= L(j, k) * L(j, k) * d(k);
     const Scalar kept = std::max(std::abs(dj), delta);
     modified = modified || !(dj >= delta);
     d(j) = kept;
+    COOP_UNROLL
     for (int i = j + 1; i < N; ++i) {
       Scalar s = H(i, j);
+      COOP_UNROLL
       for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k) * d(k);
       L(i, j) = s / kept;
     }
   }
   Eigen::Matrix<Scalar, N, 1> x = b;
+  COOP_UNROLL
   for (int i = 0; i < N; ++i) {
+    COOP_UNROLL
     for (int k = 0; k < i; ++k) x(i) -= L(i, k) * x(k);
   }
+  COOP_UNROLL
   for (int i = 0; i < N; ++i) x(i) /= d(i);
+  COOP_UNROLL
   for (int i = N - 1; i >= 0; --i) {
+    COOP_UNROLL
     for (int k = i + 1; k < N; ++k) x(i) -= L(k, i) * x(k);
   }
   return x;
