@@ -37,6 +37,7 @@ coop_add_test(test_potential_hessian test_potential_hessian.cpp LIBS coop::plann
 coop_add_test(test_early_exit_obstacle_work test_early_exit_obstacle_work.cpp LIBS coop::planner)
 coop_add_test(test_group_residual_jacobian test_group_residual_jacobian.cpp LIBS coop::planner)
 coop_add_test(test_fast_solver test_fast_solver.cpp LIBS coop::planner)
+coop_add_test(test_flow_trial_step test_flow_trial_step.cpp LIBS coop::planner)
 # Where the Newton solver lands against the long Euler run, from 200 random
 # starts (at most 1 in another basin: the host's figure). Host builds only: on
 # armhf under qemu-user 5 of 200 borderline starts tip into other basins
