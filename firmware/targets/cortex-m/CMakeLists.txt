@@ -117,7 +117,7 @@ set_tests_properties(cortex_m.${cycle_check} PROPERTIES TIMEOUT 300
 coop_add_memory_test(coop_planner_image 16384 65536)
 # Constant time (issue 6 asks it of the M7; the M4F's counts are the
 # README's figures for that target). The ceiling holds the cycle to 2 % above
-# the largest measured cycle of the default planner (2026-12-24 12:10;
+# the largest measured cycle of the default planner (2026-12-24;
 # Panda: M7 4.38 M, M4F 6.33 M instructions; iiwa 14: M7 4.35 M, M4F
 # 6.30 M): GCC's inlining across the
 # image is fragile, and an unrelated header change once added 9 % to the M7

@@ -347,9 +347,10 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
         use_newton && (!modified || it >= kFastFlowIterations) && d_newton.allFinite();
     const Joints& direction = newton ? d_newton : d_gauss;
     const Scalar longest = direction.cwiseAbs().maxCoeff();
-    const Joints step = longest > radius ? Joints((radius / longest) * direction) : direction;
-    // The time of the flow at which the Gauss-Newton step is `step`.
+    // The step's fraction of the direction: for the Gauss-Newton direction
+    // also the time of the flow at which it is the step.
     const Scalar step_time = longest > radius ? radius / longest : Scalar(1);
+    const Joints step = step_time * direction;
     const Scalar slack = Scalar(16) * eps * std::max(Scalar(1), std::abs(P));
     const bool resolved = b0.dot(step) > Scalar(100) * slack;
     Joints next = q;
