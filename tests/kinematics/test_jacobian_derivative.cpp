@@ -70,8 +70,6 @@ TYPED_TEST(JacobianDerivative, ContractionIsTheDerivativeOfJTransposeY) {
   KinematicsData<double, Model> minus;
   for (const Poi poi : kAllPois) {
     double worst = 0.0;
-    double worst_linear = 0.0;
-    double asymmetry = 0.0;
     for (int n = 0; n < kSamples; ++n) {
       const JointVector<double, Model> q = test::randomJoints<Model>(rng);
       const Vec3<double> yv(normal(rng), normal(rng), normal(rng));
@@ -81,9 +79,7 @@ TYPED_TEST(JacobianDerivative, ContractionIsTheDerivativeOfJTransposeY) {
       forwardKinematics(data, q);
       const Vec3<double> p = poiPosition(data, testGrasp(), poi);
       JointMatrix<double, Model> C;
-      JointMatrix<double, Model> Cv;
       contractedJacobianDerivative(data, poiLastJoint<Model>(poi), p, yv, yw, C);
-      contractedLinearJacobianDerivative(data, poiLastJoint<Model>(poi), p, yv, Cv);
       for (int i = 0; i < kDof; ++i) {
         JointVector<double, Model> qp = q;
         JointVector<double, Model> qm = q;
@@ -94,15 +90,76 @@ TYPED_TEST(JacobianDerivative, ContractionIsTheDerivativeOfJTransposeY) {
         const Jacobian<double, Model> dJ =
             (poiJacobian(plus, poi) - poiJacobian(minus, poi)) / (2 * kStep);
         const JointVector<double, Model> fd = dJ.transpose() * y;
-        const JointVector<double, Model> fd_linear = dJ.template topRows<3>().transpose() * yv;
         worst = std::max(worst, (fd - C.col(i)).cwiseAbs().maxCoeff());
-        worst_linear = std::max(worst_linear, (fd_linear - Cv.col(i)).cwiseAbs().maxCoeff());
       }
-      asymmetry = std::max(asymmetry, (Cv - Cv.transpose()).cwiseAbs().maxCoeff());
     }
     EXPECT_LT(worst, 1e-8) << toString(poi);
-    EXPECT_LT(worst_linear, 1e-8) << toString(poi);
-    EXPECT_EQ(asymmetry, 0.0) << toString(poi);  // the Hessian of y . p
+  }
+}
+
+/// Jv(q)^T grad f(p(q)) for f(p) = y . p + 1/2 (p - p0)^T S (p - p0): the
+/// gradient with respect to q of f at the POI's position.
+template <typename Model>
+JointVector<double, Model> gradientThroughPoi(const KinematicsData<double, Model>& data, Poi poi,
+                                              const Vec3<double>& p0, const Mat3<double>& S,
+                                              const Vec3<double>& y) {
+  const Vec3<double> p = poiPosition(data, testGrasp(), poi);
+  LinearJacobian<double, Model> Jv;
+  pointLinearJacobian(data, poiLastJoint<Model>(poi), p, Jv);
+  return Jv.transpose() * (y + S * (p - p0));
+}
+
+TYPED_TEST(JacobianDerivative, PointHessianIsTheHessianOfAFunctionOfThePoint) {
+  using Model = TypeParam;
+  constexpr int kDof = Model::kDof;
+  std::mt19937 rng(13);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  KinematicsData<double, Model> data;
+  KinematicsData<double, Model> plus;
+  KinematicsData<double, Model> minus;
+  for (const Poi poi : kAllPois) {
+    const int last = poiLastJoint<Model>(poi);
+    double worst = 0.0;
+    double asymmetry = 0.0;
+    double unmoved = 0.0;  // rows and columns of the joints that do not move p
+    for (int n = 0; n < kSamples; ++n) {
+      const JointVector<double, Model> q = test::randomJoints<Model>(rng);
+      const Vec3<double> y(normal(rng), normal(rng), normal(rng));
+      Mat3<double> S;
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c <= r; ++c) S(r, c) = S(c, r) = normal(rng);
+      }
+      forwardKinematics(data, q);
+      const Vec3<double> p0 = poiPosition(data, testGrasp(), poi);
+      // H starts from a random symmetric matrix: addPointHessian adds to it.
+      JointMatrix<double, Model> start = JointMatrix<double, Model>::Zero();
+      for (int r = 0; r < kDof; ++r) {
+        for (int c = 0; c <= r; ++c) start(r, c) = start(c, r) = normal(rng);
+      }
+      JointMatrix<double, Model> H = start;
+      addPointHessian(data, last, p0, S, y, H);
+      const JointMatrix<double, Model> added = H - start;
+      for (int i = 0; i < kDof; ++i) {
+        JointVector<double, Model> qp = q;
+        JointVector<double, Model> qm = q;
+        qp(i) += kStep;
+        qm(i) -= kStep;
+        forwardKinematics(plus, qp);
+        forwardKinematics(minus, qm);
+        const JointVector<double, Model> fd =
+            (gradientThroughPoi(plus, poi, p0, S, y) - gradientThroughPoi(minus, poi, p0, S, y)) /
+            (2 * kStep);
+        worst = std::max(worst, (fd - added.col(i)).cwiseAbs().maxCoeff());
+      }
+      asymmetry = std::max(asymmetry, (H - H.transpose()).cwiseAbs().maxCoeff());
+      for (int i = last; i < kDof; ++i) {
+        unmoved = std::max(unmoved, (H.row(i) - start.row(i)).cwiseAbs().maxCoeff());
+        unmoved = std::max(unmoved, (H.col(i) - start.col(i)).cwiseAbs().maxCoeff());
+      }
+    }
+    EXPECT_LT(worst, 1e-8) << toString(poi);
+    EXPECT_EQ(asymmetry, 0.0) << toString(poi);
+    EXPECT_EQ(unmoved, 0.0) << toString(poi);
   }
 }
 

@@ -122,6 +122,17 @@ template <typename T>
   asm volatile("" : : "r"(&value) : "memory");
 }
 
+/// Whether LocalOptim leaves out, where the work need not be fixed
+/// (ws.fixed_work false), the work whose result it would not use: the
+/// Gauss-Newton solve in a Newton iteration, and the trials after P has risen
+/// (none of them can be taken). The same iterates either way. Not in the
+/// flash-constrained builds (COOP_PLANNER_COMPACT), which run the fixed work.
+#if defined(COOP_PLANNER_COMPACT)
+inline constexpr bool kSkipUnusedLocalWork = false;
+#else
+inline constexpr bool kSkipUnusedLocalWork = true;
+#endif
+
 /// The first iterations of LocalOptim, in which a Hessian that is not
 /// positive definite gets the Gauss-Newton step (the flow's direction) rather
 /// than the modified Newton step: measured on 200 random robots, 10 and 15
@@ -222,39 +233,35 @@ template <typename Array, typename R, typename U>
 /// smoothObstaclePotential(distance) at the POIs in ws: P's obstacle term
 /// without its weight.
 ///
-/// The fixed work takes a POI at a time, every slot at once (the empty ones
-/// add exact zeros). Where the work need not be fixed and at most two slots
-/// are visited (ws.visited_slots), it takes every POI at once and only the
-/// visited slots: each POI's sum then has at most two terms that are not
-/// exact zeros, so the order of the sum cannot change a bit, and the POIs are
-/// summed in the same order in both: both give the same P. Flash-constrained
-/// builds (COOP_PLANNER_COMPACT: the Cortex-M images, which run the fixed
-/// work) leave that path out (it is 960 B of the M7 image).
+/// Every POI at once, a slot at a time over the visited slots
+/// (ws.visited_slots: all of them in the fixed work, where the empty ones
+/// add exact zeros; else the occupied ones, which come first): each POI's
+/// sum runs in slot order either way, so the fixed work and the early exit
+/// give the same P. Flash-constrained builds (COOP_PLANNER_COMPACT: the
+/// Cortex-M images, which run the fixed work) take a POI at a time, every
+/// slot at once, which is smaller code there.
 template <typename Scalar, typename Model>
 Scalar obstaclePotential(const Params<Scalar, Model>& pe, const PlannerWorkspace<Scalar, Model>& ws,
                          int first_poi) {
   Scalar obs = Scalar(0);
   if (ws.visited_slots == 0) return obs;
 #if !defined(COOP_PLANNER_COMPACT)
-  if (ws.visited_slots <= 2) {
-    using PoiArray = Eigen::Array<Scalar, kPoiCount, 1>;
-    PoiArray px, py, pz;
-    for (int j = 0; j < kPoiCount; ++j) {
-      const Vec3<Scalar> x = poiAt(ws, j);
-      px(j) = x.x();
-      py(j) = x.y();
-      pz(j) = x.z();
-    }
-    PoiArray per_poi = PoiArray::Zero();
-    for (int n = 0; n < ws.visited_slots; ++n) {
-      const PoiArray r = distanceFromObstacle<PoiArray>(px - ws.ox(n), py - ws.oy(n), pz - ws.oz(n),
-                                                        ws.ux(n), ws.uy(n), ws.uz(n));
-      per_poi += ws.in_use(n) * smoothObstaclePotential(r, pe.r_obs, pe.obstacle_band);
-    }
-    for (int j = first_poi; j < kPoiCount; ++j) obs += per_poi(j);
-    return obs;
+  using PoiArray = Eigen::Array<Scalar, kPoiCount, 1>;
+  PoiArray px, py, pz;
+  for (int j = 0; j < kPoiCount; ++j) {
+    const Vec3<Scalar> x = poiAt(ws, j);
+    px(j) = x.x();
+    py(j) = x.y();
+    pz(j) = x.z();
   }
-#endif
+  PoiArray per_poi = PoiArray::Zero();
+  for (int n = 0; n < ws.visited_slots; ++n) {
+    const PoiArray r = distanceFromObstacle<PoiArray>(px - ws.ox(n), py - ws.oy(n), pz - ws.oz(n),
+                                                      ws.ux(n), ws.uy(n), ws.uz(n));
+    per_poi += ws.in_use(n) * smoothObstaclePotential(r, pe.r_obs, pe.obstacle_band);
+  }
+  for (int j = first_poi; j < kPoiCount; ++j) obs += per_poi(j);
+#else
   using SlotArray = typename PlannerWorkspace<Scalar, Model>::SlotArray;
   for (int j = first_poi; j < kPoiCount; ++j) {
     const Vec3<Scalar> x = poiAt(ws, j);
@@ -262,6 +269,7 @@ Scalar obstaclePotential(const Params<Scalar, Model>& pe, const PlannerWorkspace
                                                         ws.ux, ws.uy, ws.uz);
     obs += (ws.in_use * smoothObstaclePotential(r, pe.r_obs, pe.obstacle_band)).sum();
   }
+#endif
   return obs;
 }
 
@@ -330,10 +338,16 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     if (params.early_exit_qdot > Scalar(0) && residual < params.early_exit_qdot && !modified) {
       break;
     }
+    const bool newton_allowed = use_newton && (!modified || it >= kFastFlowIterations);
     // A_e = ws.A (the gain-weighted system's; the Hessian leaves it alone):
-    // its lower triangle is what the factorisation reads.
-    ws.chol.compute(ws.A);
-    const Joints d_gauss = ws.chol.solve(b0);
+    // its lower triangle is what the factorisation reads. Skipped where its
+    // step cannot be used and the work need not be fixed.
+    const bool skip_unused = kSkipUnusedLocalWork && !ws.fixed_work;
+    Joints d_gauss = Joints::Zero();
+    if (!skip_unused || !newton_allowed || !d_newton.allFinite()) {
+      ws.chol.compute(ws.A);
+      d_gauss = ws.chol.solve(b0);
+    }
 
     // The step (Newton; Gauss-Newton in the iteration after one that took
     // no trial, and in the first iterations where H is not positive
@@ -343,8 +357,7 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     // marks a hump of P that the Euler flow would not cross. Near the minimum
     // the predicted decrease drowns in P's rounding: there the full
     // (unmodified) Newton step is taken, too short to pass a hump.
-    const bool newton =
-        use_newton && (!modified || it >= kFastFlowIterations) && d_newton.allFinite();
+    const bool newton = newton_allowed && d_newton.allFinite();
     const Joints& direction = newton ? d_newton : d_gauss;
     const Scalar longest = direction.cwiseAbs().maxCoeff();
     // The step's fraction of the direction: for the Gauss-Newton direction
@@ -386,6 +399,8 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
       result.clamped = result.clamped || (ok && (trial - free).cwiseAbs().maxCoeff() > Scalar(0));
       found = found || ok;
       previous = Pt;
+      // Once P has risen no later trial can be taken but the polish.
+      if (skip_unused && !falling && !(newton && !modified && !resolved)) break;
     }
     use_newton = found;
     P = next_P;

@@ -79,22 +79,20 @@ bool obstacleHessianMoments(const Params<Scalar, Model>& p,
 }
 
 /// H -= the obstacle terms' part for the POI at x (base frame), moved by
-/// joints 1..last_joint with linear Jacobian Jv. ws.kin at the iterate.
+/// joints 1..last_joint: G (Jv^T M Jv + C_v(D)), the Hessian of P's
+/// obstacle term through the POI's motion (addPointHessian). ws.kin at the
+/// iterate. Precondition: G = W_obs K_obs is a multiple of I (the
+/// gain-weighted parameters', gainWeightedParams), so that G M is symmetric.
 template <typename Scalar, typename Model>
 void addObstacleHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
-                        const Vec3<Scalar>& x, int last_joint,
-                        const LinearJacobian<Scalar, Model>& Jv, JointMatrix<Scalar, Model>& H) {
+                        const Vec3<Scalar>& x, int last_joint, JointMatrix<Scalar, Model>& H) {
   Mat3<Scalar> M;
   Vec3<Scalar> D;
   // Out of every obstacle's reach M = 0 and D = 0: the terms below add exact
   // zeros. Skipped only where the work need not be fixed (ws.fixed_work).
   if (!obstacleHessianMoments(p, ws, x, M, D) && !ws.fixed_work) return;
-  const Mat3<Scalar> G = p.W_obs * p.K_obs;
-  JointMatrix<Scalar, Model> C;
-  contractedLinearJacobianDerivative(ws.kin, last_joint, x, Vec3<Scalar>(G * D), C);
-  const LinearJacobian<Scalar, Model> GMJ = (G * M) * Jv;
-  H.noalias() -= Jv.transpose() * GMJ;
-  H -= C;
+  const Scalar g = p.W_obs(0, 0) * p.K_obs(0, 0);
+  addPointHessian(ws.kin, last_joint, x, Mat3<Scalar>(-g * M), Vec3<Scalar>(-g * D), H);
 }
 
 /// dq^T (the obstacle terms' part of H) dq for the POI at x, moved by joints
@@ -184,9 +182,7 @@ void groupHessian(const Params<Scalar, Model>& p, PlannerWorkspace<Scalar, Model
   for (int j = kGroupFirstPoi; j < kPoiCount; ++j) {
     const Poi poi = kAllPois[static_cast<std::size_t>(j)];
     const int last = poiLastJoint<Model>(poi);
-    const Vec3<Scalar> x = poiAt(ws, j);
-    pointLinearJacobian(ws.kin, last, x, ws.Jv);
-    addObstacleHessian(p, ws, x, last, ws.Jv, H);
+    addObstacleHessian(p, ws, poiAt(ws, j), last, H);
   }
 }
 
@@ -241,9 +237,7 @@ void localHessian(const Params<Scalar, Model>& p, PlannerWorkspace<Scalar, Model
                   JointMatrix<Scalar, Model>& H) {
   constexpr int kDof = Model::kDof;
   groupHessian(p, ws, q, H);
-  const Vec3<Scalar> x_obj = ws.b_T_obj.p;
-  ws.Jv = ws.J_obj.template topRows<3>();
-  addObstacleHessian(p, ws, x_obj, kDof, ws.Jv, H);
+  addObstacleHessian(p, ws, ws.b_T_obj.p, kDof, H);
   addTransportHessian(p, ws, b_T_goal, H);
 }
 

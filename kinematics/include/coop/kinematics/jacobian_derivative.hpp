@@ -76,27 +76,36 @@ void contractedJacobianDerivative(const KinematicsData<Scalar, Model>& data, int
   }
 }
 
-/// The same for the linear rows only (y_w = 0): symmetric, the Hessian of y . p.
+/// H += Jv^T S Jv + d(Jv^T y)/dq: the Hessian with respect to q of f(p(q))
+/// for the point p moved by joints 1..last_joint (Jv its linear Jacobian,
+/// pointLinearJacobian), where f has gradient y and symmetric Hessian S at p.
+/// Column k of Jv is z_k x (p - o_k) and (y . d Jv_k / d q_i) = (y x z_i) .
+/// Jv_k for i <= k (the header comment), so with w_i = S Jv_i + y x z_i
+/// both terms are Jv_k . w_i: one 3-vector per joint and a dot product per
+/// entry of the lower triangle, only over the joints that move p (the
+/// others' rows and columns are zero and H keeps them). Both triangles are
+/// written. Precondition as pointJacobianDerivative.
 template <typename Scalar, typename Model>
-void contractedLinearJacobianDerivative(const KinematicsData<Scalar, Model>& data, int last_joint,
-                                        const Vec3<Scalar>& p, const Vec3<Scalar>& y,
-                                        JointMatrix<Scalar, Model>& C) {
-  constexpr int kDof = Model::kDof;
-  std::array<Vec3<Scalar>, static_cast<std::size_t>(kDof)> jv;
-  std::array<Vec3<Scalar>, static_cast<std::size_t>(kDof)> yz;
-  for (int k = 0; k < kDof; ++k) {
-    const auto n = static_cast<std::size_t>(k);
-    const Transform<Scalar>& f = data.frames[n + 1];
-    jv[n] = f.R.col(2).cross(p - f.p);
-    yz[n] = y.cross(f.R.col(2));
+void addPointHessian(const KinematicsData<Scalar, Model>& data, int last_joint,
+                     const Vec3<Scalar>& p, const Mat3<Scalar>& S, const Vec3<Scalar>& y,
+                     JointMatrix<Scalar, Model>& H) {
+  constexpr auto kDof = static_cast<std::size_t>(Model::kDof);
+  std::array<Vec3<Scalar>, kDof> jv;
+  std::array<Vec3<Scalar>, kDof> w;
+  const auto last = static_cast<std::size_t>(last_joint);
+  for (std::size_t k = 0; k < last; ++k) {
+    const Transform<Scalar>& f = data.frames[k + 1];
+    const Vec3<Scalar> z = f.R.col(2);
+    jv[k] = z.cross(p - f.p);
+    w[k] = S * jv[k] + y.cross(z);
   }
-  for (int k = 0; k < kDof; ++k) {
-    for (int i = 0; i <= k; ++i) {
-      const Scalar lin = k < last_joint
-                             ? yz[static_cast<std::size_t>(i)].dot(jv[static_cast<std::size_t>(k)])
-                             : Scalar(0);
-      C(k, i) = lin;
-      C(i, k) = lin;
+  for (std::size_t k = 0; k < last; ++k) {
+    const auto col_k = static_cast<Eigen::Index>(k);
+    for (std::size_t i = 0; i <= k; ++i) {
+      const auto col_i = static_cast<Eigen::Index>(i);
+      const Scalar h = jv[k].dot(w[i]);
+      H(col_k, col_i) += h;
+      if (i < k) H(col_i, col_k) += h;
     }
   }
 }
