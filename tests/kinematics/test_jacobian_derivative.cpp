@@ -25,6 +25,20 @@ Jacobian<double, Model> poiJacobian(const KinematicsData<double, Model>& data, P
   return J;
 }
 
+/// d f / d q_i at q by central differences, f a function of the kinematics.
+template <typename Model, typename F>
+auto centralDifference(const JointVector<double, Model>& q, int i, F f) {
+  JointVector<double, Model> qp = q;
+  JointVector<double, Model> qm = q;
+  qp(i) += kStep;
+  qm(i) -= kStep;
+  KinematicsData<double, Model> plus;
+  KinematicsData<double, Model> minus;
+  forwardKinematics(plus, qp);
+  forwardKinematics(minus, qm);
+  return ((f(plus) - f(minus)) / (2 * kStep)).eval();
+}
+
 template <typename Model>
 class JacobianDerivative : public ::testing::Test {};
 TYPED_TEST_SUITE(JacobianDerivative, test::AllModels, test::ModelName);
@@ -34,8 +48,6 @@ TYPED_TEST(JacobianDerivative, EveryPoiJacobianDerivativeMatchesCentralDifferenc
   constexpr int kDof = Model::kDof;
   std::mt19937 rng(7);
   KinematicsData<double, Model> data;
-  KinematicsData<double, Model> plus;
-  KinematicsData<double, Model> minus;
   for (const Poi poi : kAllPois) {
     double worst = 0.0;
     for (int n = 0; n < kSamples; ++n) {
@@ -43,14 +55,8 @@ TYPED_TEST(JacobianDerivative, EveryPoiJacobianDerivativeMatchesCentralDifferenc
       forwardKinematics(data, q);
       const Vec3<double> p = poiPosition(data, testGrasp(), poi);
       for (int i = 0; i < kDof; ++i) {
-        JointVector<double, Model> qp = q;
-        JointVector<double, Model> qm = q;
-        qp(i) += kStep;
-        qm(i) -= kStep;
-        forwardKinematics(plus, qp);
-        forwardKinematics(minus, qm);
         const Jacobian<double, Model> fd =
-            (poiJacobian(plus, poi) - poiJacobian(minus, poi)) / (2 * kStep);
+            centralDifference<Model>(q, i, [&](const auto& at) { return poiJacobian(at, poi); });
         Jacobian<double, Model> dJ;
         pointJacobianDerivative(data, poiLastJoint<Model>(poi), p, i, dJ);
         worst = std::max(worst, (fd - dJ).cwiseAbs().maxCoeff());
@@ -66,8 +72,6 @@ TYPED_TEST(JacobianDerivative, ContractionIsTheDerivativeOfJTransposeY) {
   std::mt19937 rng(11);
   std::normal_distribution<double> normal(0.0, 1.0);
   KinematicsData<double, Model> data;
-  KinematicsData<double, Model> plus;
-  KinematicsData<double, Model> minus;
   for (const Poi poi : kAllPois) {
     double worst = 0.0;
     for (int n = 0; n < kSamples; ++n) {
@@ -81,14 +85,8 @@ TYPED_TEST(JacobianDerivative, ContractionIsTheDerivativeOfJTransposeY) {
       JointMatrix<double, Model> C;
       contractedJacobianDerivative(data, poiLastJoint<Model>(poi), p, yv, yw, C);
       for (int i = 0; i < kDof; ++i) {
-        JointVector<double, Model> qp = q;
-        JointVector<double, Model> qm = q;
-        qp(i) += kStep;
-        qm(i) -= kStep;
-        forwardKinematics(plus, qp);
-        forwardKinematics(minus, qm);
         const Jacobian<double, Model> dJ =
-            (poiJacobian(plus, poi) - poiJacobian(minus, poi)) / (2 * kStep);
+            centralDifference<Model>(q, i, [&](const auto& at) { return poiJacobian(at, poi); });
         const JointVector<double, Model> fd = dJ.transpose() * y;
         worst = std::max(worst, (fd - C.col(i)).cwiseAbs().maxCoeff());
       }
@@ -115,8 +113,6 @@ TYPED_TEST(JacobianDerivative, PointHessianIsTheHessianOfAFunctionOfThePoint) {
   std::mt19937 rng(13);
   std::normal_distribution<double> normal(0.0, 1.0);
   KinematicsData<double, Model> data;
-  KinematicsData<double, Model> plus;
-  KinematicsData<double, Model> minus;
   for (const Poi poi : kAllPois) {
     const int last = poiLastJoint<Model>(poi);
     double worst = 0.0;
@@ -140,15 +136,8 @@ TYPED_TEST(JacobianDerivative, PointHessianIsTheHessianOfAFunctionOfThePoint) {
       addPointHessian(data, last, p0, S, y, H);
       const JointMatrix<double, Model> added = H - start;
       for (int i = 0; i < kDof; ++i) {
-        JointVector<double, Model> qp = q;
-        JointVector<double, Model> qm = q;
-        qp(i) += kStep;
-        qm(i) -= kStep;
-        forwardKinematics(plus, qp);
-        forwardKinematics(minus, qm);
-        const JointVector<double, Model> fd =
-            (gradientThroughPoi(plus, poi, p0, S, y) - gradientThroughPoi(minus, poi, p0, S, y)) /
-            (2 * kStep);
+        const JointVector<double, Model> fd = centralDifference<Model>(
+            q, i, [&](const auto& at) { return gradientThroughPoi(at, poi, p0, S, y); });
         worst = std::max(worst, (fd - added.col(i)).cwiseAbs().maxCoeff());
       }
       asymmetry = std::max(asymmetry, (H - H.transpose()).cwiseAbs().maxCoeff());
