@@ -101,10 +101,21 @@ template <typename Model>
 JointVector<double, Model> gradientThroughPoi(const KinematicsData<double, Model>& data, Poi poi,
                                               const Vec3<double>& p0, const Mat3<double>& S,
                                               const Vec3<double>& y) {
-  const Vec3<double> p = poiPosition(data, testGrasp(), poi);
   LinearJacobian<double, Model> Jv;
-  pointLinearJacobian(data, poiLastJoint<Model>(poi), p, Jv);
-  return Jv.transpose() * (y + S * (p - p0));
+  poiLinearJacobian(data, testGrasp(), poi, Jv);
+  return Jv.transpose() * (y + S * (poiPosition(data, testGrasp(), poi) - p0));
+}
+
+/// A symmetric N x N matrix of standard normal entries (the lower triangle
+/// drawn row by row, mirrored).
+template <int N>
+Eigen::Matrix<double, N, N> randomSymmetric(std::normal_distribution<double>& normal,
+                                            std::mt19937& rng) {
+  Eigen::Matrix<double, N, N> m;
+  for (int r = 0; r < N; ++r) {
+    for (int c = 0; c <= r; ++c) m(r, c) = m(c, r) = normal(rng);
+  }
+  return m;
 }
 
 TYPED_TEST(JacobianDerivative, PointHessianIsTheHessianOfAFunctionOfThePoint) {
@@ -121,17 +132,11 @@ TYPED_TEST(JacobianDerivative, PointHessianIsTheHessianOfAFunctionOfThePoint) {
     for (int n = 0; n < kSamples; ++n) {
       const JointVector<double, Model> q = test::randomJoints<Model>(rng);
       const Vec3<double> y(normal(rng), normal(rng), normal(rng));
-      Mat3<double> S;
-      for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c <= r; ++c) S(r, c) = S(c, r) = normal(rng);
-      }
+      const Mat3<double> S = randomSymmetric<3>(normal, rng);
       forwardKinematics(data, q);
       const Vec3<double> p0 = poiPosition(data, testGrasp(), poi);
       // H starts from a random symmetric matrix: addPointHessian adds to it.
-      JointMatrix<double, Model> start = JointMatrix<double, Model>::Zero();
-      for (int r = 0; r < kDof; ++r) {
-        for (int c = 0; c <= r; ++c) start(r, c) = start(c, r) = normal(rng);
-      }
+      const JointMatrix<double, Model> start = randomSymmetric<kDof>(normal, rng);
       JointMatrix<double, Model> H = start;
       addPointHessian(data, last, p0, S, y, H);
       const JointMatrix<double, Model> added = H - start;

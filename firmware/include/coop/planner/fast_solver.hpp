@@ -338,17 +338,6 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     if (params.early_exit_qdot > Scalar(0) && residual < params.early_exit_qdot && !modified) {
       break;
     }
-    const bool newton_allowed = use_newton && (!modified || it >= kFastFlowIterations);
-    // A_e = ws.A (the gain-weighted system's; the Hessian leaves it alone):
-    // its lower triangle is what the factorisation reads. Skipped where its
-    // step cannot be used and the work need not be fixed.
-    const bool skip_unused = kSkipUnusedLocalWork && !ws.fixed_work;
-    Joints d_gauss = Joints::Zero();
-    if (!skip_unused || !newton_allowed || !d_newton.allFinite()) {
-      ws.chol.compute(ws.A);
-      d_gauss = ws.chol.solve(b0);
-    }
-
     // The step (Newton; Gauss-Newton in the iteration after one that took
     // no trial, and in the first iterations where H is not positive
     // definite) bounded to the trust region, then walked out along its
@@ -357,7 +346,17 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     // marks a hump of P that the Euler flow would not cross. Near the minimum
     // the predicted decrease drowns in P's rounding: there the full
     // (unmodified) Newton step is taken, too short to pass a hump.
-    const bool newton = newton_allowed && d_newton.allFinite();
+    const bool newton =
+        use_newton && (!modified || it >= kFastFlowIterations) && d_newton.allFinite();
+    // A_e = ws.A (the gain-weighted system's; the Hessian leaves it alone):
+    // its lower triangle is what the factorisation reads. Skipped where its
+    // step is not used and the work need not be fixed.
+    const bool skip_unused = kSkipUnusedLocalWork && !ws.fixed_work;
+    Joints d_gauss = Joints::Zero();
+    if (!skip_unused || !newton) {
+      ws.chol.compute(ws.A);
+      d_gauss = ws.chol.solve(b0);
+    }
     const Joints& direction = newton ? d_newton : d_gauss;
     const Scalar longest = direction.cwiseAbs().maxCoeff();
     // The step's fraction of the direction: for the Gauss-Newton direction
