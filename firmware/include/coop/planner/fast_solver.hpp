@@ -38,6 +38,13 @@
 //    Measured: on paper_obstacles 10 iterations instead of 14; on 3,000
 //    random robots the same number land where the Euler flow settles, and
 //    more with fewer iterations (CONVERGENCE.md (n)).
+//    The longest trials are evaluated first (a Newton step's full one, a
+//    Gauss-Newton step's half and full ones): where P at each is what P's
+//    quadratic model predicts (kFastModelAgreement) and falls from one to
+//    the next, the full trial is taken and the early exit evaluates no
+//    other. Measured: on 3,200 random robots the same ones land, at every
+//    iteration cap, and the early exit costs 13 % fewer instructions
+//    (CONVERGENCE.md (p)).
 // Measured on 200 random robots (test_newton_accuracy, CONVERGENCE.md): all
 // land on the point where a long Euler run settles, to 1e-8 rad; on 3,000
 // more, 2,991 of 2,997 (the others start where the flow passes close to a
@@ -139,6 +146,26 @@ inline constexpr bool kSkipUnusedLocalWork = true;
 /// both keep every one in the Euler flow's basin (CONVERGENCE.md (e)); 15 is
 /// half the iteration cap.
 inline constexpr int kFastFlowIterations = 15;
+
+/// How far P's decrease at a trial may be from the decrease P's quadratic
+/// model predicts there, relative to the prediction, for the model to count
+/// as right (see fastLocalOptim: where it is right at the longest trials,
+/// the full trial is taken without the walk).
+template <typename Scalar>
+inline constexpr Scalar kFastModelAgreement = Scalar(0.1);
+
+/// d^T H d for the symmetric H of which only the lower triangle is read.
+template <typename Scalar, int N>
+Scalar lowerQuadraticForm(const Eigen::Matrix<Scalar, N, N>& H,
+                          const Eigen::Matrix<Scalar, N, 1>& d) {
+  Scalar s = Scalar(0);
+  for (int j = 0; j < N; ++j) {
+    Scalar column = Scalar(0.5) * H(j, j) * d(j);
+    for (int i = j + 1; i < N; ++i) column += H(i, j) * d(i);
+    s += column * d(j);
+  }
+  return Scalar(2) * s;
+}
 
 /// Residual below which an iterate counts as stationary (relative to 1).
 template <typename Scalar>
@@ -365,20 +392,17 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     const Joints step = step_time * direction;
     const Scalar slack = Scalar(16) * eps * std::max(Scalar(1), std::abs(P));
     const bool resolved = b0.dot(step) > Scalar(100) * slack;
-    Joints next = q;
-    Scalar next_P = P;
-    bool found = false;
-    Scalar previous = P;
-    bool falling = true;
-    for (int k = 0; k < kFastTrials; ++k) {
+    // Trial k: the point at fraction k of the step, clamped to the limits
+    // (`clamped`: whether that moved it), and P there. A Gauss-Newton
+    // iteration's trials in the first kFastFlowIterations follow the model's
+    // flow (flowTrialStep) wherever it stays positive definite and inside
+    // the trust region; later ones (after an iteration that took no trial,
+    // with the radius cut) keep the tangent. The fixed work evaluates the
+    // flow in each of the first iterations, so that every call costs the
+    // same. Out of line with COOP_PLANNER_NOINLINE: one copy in the images.
+    const auto evaluate_trial = [&](int k, Joints& trial, bool& clamped) COOP_PLANNER_NOINLINE {
       const Scalar alpha = fastTrialLength<Scalar>(k);
       Joints move = alpha * step;
-      // A Gauss-Newton iteration's trials in the first kFastFlowIterations
-      // follow the model's flow (flowTrialStep) wherever it stays positive
-      // definite and inside the trust region; later ones (after an iteration
-      // that took no trial, with the radius cut) keep the tangent. The fixed
-      // work evaluates the flow in each of the first iterations, so that
-      // every call costs the same.
       if (it < kFastFlowIterations && (!newton || ws.fixed_work)) {
         Joints flow;
         const bool follows =
@@ -387,20 +411,72 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
         keepEvaluated(flow);
       }
       const Joints free = q + move;
-      const Joints trial = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
-      const Scalar Pt = potential(robot, pe, ws, trial, b_T_goal, 0, true);
+      trial = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+      clamped = (trial - free).cwiseAbs().maxCoeff() > Scalar(0);
+      return potential(robot, pe, ws, trial, b_T_goal, 0, true);
+    };
+    // The longest trials first, before the walk: the full one of a Newton
+    // step on a positive definite H, the half and the full one of a
+    // Gauss-Newton step (whose flow trials bend away from the tangent);
+    // none of a modified Newton step. Where P at each is what P's quadratic
+    // model predicts (within kFastModelAgreement of the predicted decrease)
+    // and falls from one to the next, P falls along the way as the model
+    // does: the full trial is taken whatever the shorter ones show, and the
+    // early exit leaves them out. With the full trial alone, a Gauss-Newton
+    // step took one random robot of 999 into another basin: P rose between
+    // its half and full trials, both of which the model predicted
+    // (CONVERGENCE.md (p)). The fixed work evaluates four trials either way.
+    static_assert(kFastTrials == 4, "the evaluation order below wraps k with & 3");
+    const int first_known = newton ? (modified ? kFastTrials : kFastTrials - 1) : kFastTrials - 2;
+    const bool polishable = newton && !modified && !resolved;
+    Joints trials[kFastTrials];
+    Scalar trial_P[kFastTrials];
+    bool trial_clamped[kFastTrials];
+    bool agrees = first_known < kFastTrials;
+    Scalar before = P;
+    for (int n = 0; n < kFastTrials; ++n) {
+      // The known trials first, then the rest in order.
+      const int k = (n + first_known) & (kFastTrials - 1);
+      const Scalar Pt = evaluate_trial(k, trials[k], trial_clamped[k]);
+      trial_P[k] = Pt;
+      if (k >= first_known) {
+        const Joints move = trials[k] - q;
+        const Scalar predicted = b0.dot(move) - Scalar(0.5) * lowerQuadraticForm(H, move);
+        // (Comparisons with a NaN are false: a non-finite trial never agrees.)
+        agrees = agrees && predicted > Scalar(100) * slack &&
+                 std::abs(P - Pt - predicted) <= kFastModelAgreement<Scalar> * predicted &&
+                 (k == first_known || Pt <= trial_P[k - 1] + slack);
+        if (skip_unused && agrees && k + 1 == kFastTrials) break;
+      } else if (skip_unused && !polishable) {
+        // Once P has risen no later trial can be taken.
+        if (!(std::isfinite(Pt) && Pt <= before + slack)) break;
+        before = Pt;
+      }
+    }
+    Joints next = q;
+    Scalar next_P = P;
+    bool found = false;
+    Scalar previous = P;
+    bool falling = true;
+    for (int k = 0; k < kFastTrials && !(skip_unused && agrees); ++k) {
+      const Scalar Pt = trial_P[k];
+      const Joints& trial = trials[k];
       falling = falling && std::isfinite(Pt) && Pt <= previous + slack;
       const bool descends = falling && Pt <= P - Scalar(1e-4) * b0.dot(trial - q) + slack;
-      const bool polish = newton && !modified && !resolved && k + 1 == kFastTrials;
+      const bool polish = polishable && k + 1 == kFastTrials;
       const bool ok = trial.allFinite() && std::isfinite(Pt) && (descends || polish);
       next = ok ? trial : next;
       next_P = ok ? Pt : next_P;
-      result.clamped = result.clamped || (ok && (trial - free).cwiseAbs().maxCoeff() > Scalar(0));
+      result.clamped = result.clamped || (ok && trial_clamped[k]);
       found = found || ok;
       previous = Pt;
-      // Once P has risen no later trial can be taken but the polish.
-      if (skip_unused && !falling && !(newton && !modified && !resolved)) break;
+      if (skip_unused && !falling && !polishable) break;
     }
+    const int full = kFastTrials - 1;
+    next = agrees ? trials[full] : next;
+    next_P = agrees ? trial_P[full] : next_P;
+    result.clamped = result.clamped || (agrees && trial_clamped[full]);
+    found = found || agrees;
     use_newton = found;
     P = next_P;
     q = next;
