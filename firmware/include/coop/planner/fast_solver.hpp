@@ -470,6 +470,8 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
       result.clamped = result.clamped || (ok && trial_clamped[k]);
       found = found || ok;
       previous = Pt;
+      // Once P has risen no later trial can be taken but the polish (and the
+      // early exit evaluated none after the rise).
       if (skip_unused && !falling && !polishable) break;
     }
     const int full = kFastTrials - 1;
