@@ -2,8 +2,7 @@
 // Euler step d = (H + A / t)^-1 b of the flow A d' = b - H d of P's quadratic
 // model, accepted only where H + A / t is safely positive definite and d
 // inside the trust region; and the modified Newton factorisation it solves
-// with (modified_newton.hpp); and the quadratic form of the trials' predicted
-// decrease (lowerQuadraticForm).
+// with (modified_newton.hpp).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -146,23 +145,6 @@ TEST(FlowTrialStep, RefusesNonFiniteInput) {
   b(2) = 1.0;
   H(4, 2) = std::numeric_limits<double>::infinity();
   EXPECT_FALSE((flowTrialStep<double, 7>(H, A, b, 1.0, 1e6, d)));
-}
-
-// The model's predicted decrease at a trial (fastLocalOptim) reads H as the
-// factorisations do: its lower triangle only.
-TEST(LowerQuadraticForm, IsDTransposeHDFromTheLowerTriangle) {
-  std::mt19937 rng(13);
-  for (int n = 0; n < 50; ++n) {
-    const Mat7 H = randomSymmetric(rng);
-    const Vec7 d = randomVector(rng);
-    Mat7 lower = H;
-    for (int j = 1; j < 7; ++j) {
-      for (int i = 0; i < j; ++i) lower(i, j) = std::numeric_limits<double>::quiet_NaN();
-    }
-    const double expected = d.dot(H * d);
-    EXPECT_NEAR((lowerQuadraticForm<double, 7>(lower, d)), expected,
-                1e-14 * H.norm() * d.squaredNorm());
-  }
 }
 
 }  // namespace

@@ -154,19 +154,6 @@ inline constexpr int kFastFlowIterations = 15;
 template <typename Scalar>
 inline constexpr Scalar kFastModelAgreement = Scalar(0.1);
 
-/// d^T H d for the symmetric H of which only the lower triangle is read.
-template <typename Scalar, int N>
-Scalar lowerQuadraticForm(const Eigen::Matrix<Scalar, N, N>& H,
-                          const Eigen::Matrix<Scalar, N, 1>& d) {
-  Scalar s = Scalar(0);
-  for (int j = 0; j < N; ++j) {
-    Scalar column = Scalar(0.5) * H(j, j) * d(j);
-    for (int i = j + 1; i < N; ++i) column += H(i, j) * d(i);
-    s += column * d(j);
-  }
-  return Scalar(2) * s;
-}
-
 /// Residual below which an iterate counts as stationary (relative to 1).
 template <typename Scalar>
 Scalar fastTolerance() {
@@ -441,7 +428,8 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
       trial_P[k] = Pt;
       if (k >= first_known) {
         const Joints move = trials[k] - q;
-        const Scalar predicted = b0.dot(move) - Scalar(0.5) * lowerQuadraticForm(H, move);
+        // P's model: P - b^T d + 1/2 d^T H d (localHessian fills both triangles).
+        const Scalar predicted = b0.dot(move) - Scalar(0.5) * move.dot(H * move);
         // (Comparisons with a NaN are false: a non-finite trial never agrees.)
         agrees = agrees && predicted > Scalar(100) * slack &&
                  std::abs(P - Pt - predicted) <= kFastModelAgreement<Scalar> * predicted &&
