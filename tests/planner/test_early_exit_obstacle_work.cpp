@@ -64,7 +64,7 @@ Terms termsAt(const RobotSetup<double>& robot, const Params<double>& p,
   (void)detail::localSystem(robot, p, ws, q, b_T_goal, t.switches);
   t.A_local = ws.A.triangularView<Eigen::Lower>();
   t.b_local = ws.b;
-  detail::localHessian(p, ws, q, b_T_goal, t.H_local);
+  detail::localHessian(p, ws, q, t.H_local);
   (void)detail::groupSystem(robot, p, p, ws, q, b_T_goal, t.switches);
   t.A_group = ws.A.triangularView<Eigen::Lower>();
   t.b_group = ws.b;

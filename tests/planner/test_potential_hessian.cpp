@@ -58,7 +58,7 @@ double relativeError(const RobotSetup<double>& robot, const Params<double>& p,
   (void)rightHandSide(robot, p, ws, q, b_T_goal, local);
   MatJ H;
   if (local) {
-    detail::localHessian(p, ws, q, b_T_goal, H);
+    detail::localHessian(p, ws, q, H);
   } else {
     detail::groupHessian(p, ws, q, H);
   }
@@ -162,7 +162,7 @@ TEST(PotentialHessian, IsSymmetricWhereBIsTheGradientOfP) {
     const Transform<double> b_T_goal = robot.w_T_b.inverse() * s.w_T_obj;
     (void)rightHandSide(robot, p, ws, q, b_T_goal, true);
     MatJ H;
-    detail::localHessian(p, ws, q, b_T_goal, H);
+    detail::localHessian(p, ws, q, H);
     EXPECT_LT((H - H.transpose()).cwiseAbs().maxCoeff(), 1e-10 * (1 + H.cwiseAbs().maxCoeff()));
   }
 }

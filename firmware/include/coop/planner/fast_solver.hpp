@@ -58,9 +58,10 @@
 // so the instruction count does not depend on the input unless early_exit_qdot
 // > 0 stops it (then at the first iterate whose residual |b| or |F| is below it
 // and where P curves upwards: H positive definite, or, along GroupOptim's
-// constraint, a positive curvature; and the obstacle terms skip the empty
-// slots and the POIs no obstacle reaches, which changes no iterate:
-// PlannerWorkspace::fixed_work).
+// constraint, a positive curvature; LocalOptim also after a full Newton step
+// on a positive definite H shorter than kFastExitStepRatio times it; and the
+// obstacle terms skip the empty slots and the POIs no obstacle reaches, which
+// changes no iterate: PlannerWorkspace::fixed_work).
 // Results: convergence.steps = iterations whose starting residual was above
 // the solver's tolerance, last_qdot = |A^-1 b| (LocalOptim; the Euler step at the
 // result) or |qdot| of the coordinated step (GroupOptim). The integrated costs
@@ -131,8 +132,11 @@ template <typename T>
 
 /// Whether LocalOptim leaves out, where the work need not be fixed
 /// (ws.fixed_work false), the work whose result it would not use: the
-/// Gauss-Newton solve in a Newton iteration, and the trials after P has risen
-/// (none of them can be taken). The same iterates either way. Not in the
+/// Gauss-Newton system and its solve in a Newton iteration, the trials after
+/// P has risen (none of them can be taken) and the trials before a polished
+/// step (the polish takes the full one). The same iterates either way; the
+/// early exit also ends after a short full Newton step (kFastExitStepRatio),
+/// not an iteration later at its residual. Not in the
 /// flash-constrained builds (COOP_PLANNER_COMPACT), which run the fixed work.
 #if defined(COOP_PLANNER_COMPACT)
 inline constexpr bool kSkipUnusedLocalWork = false;
@@ -153,6 +157,16 @@ inline constexpr int kFastFlowIterations = 15;
 /// the full trial is taken without the walk).
 template <typename Scalar>
 inline constexpr Scalar kFastModelAgreement = Scalar(0.1);
+
+/// With early exit (early_exit_qdot > 0; not in the flash-constrained builds,
+/// see kSkipUnusedLocalWork), a full Newton step on a positive definite H
+/// shorter than this times early_exit_qdot [rad] ends the call after it is
+/// taken. Measured with early_exit_qdot = 1e-7 (a 1e-5 rad step)
+/// on 999 random robots: every result as close to the full run's as with the
+/// residual test alone (at most 4.4e-7 rad), in 7 % fewer iterations; 1e-4
+/// rad steps left 4 of them 1.1-3.0e-6 rad off (CONVERGENCE.md (q)).
+template <typename Scalar>
+inline constexpr Scalar kFastExitStepRatio = Scalar(100);
 
 /// Residual below which an iterate counts as stationary (relative to 1).
 template <typename Scalar>
@@ -331,8 +345,11 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   Scalar radius = kFastTrustRegion<Scalar>;
   bool use_newton = true;
   int it = 0;
+  // Whether the work whose result is not used is left out (A_e in a Newton
+  // iteration, the trials after P has risen): only where it need not be fixed.
+  const bool skip_unused = kSkipUnusedLocalWork && !ws.fixed_work;
   for (; it < params.fast_iterations; ++it) {
-    (void)localSystem(robot, pe, ws, q, b_T_goal, result.convergence.switches);
+    (void)localSystem(robot, pe, ws, q, b_T_goal, result.convergence.switches, !skip_unused);
     const Joints b0 = ws.b;
     const Scalar residual = b0.norm();
     result.convergence.steps += residual > fastTolerance<Scalar>() ? 1 : 0;
@@ -344,7 +361,7 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     // direction of the first iterations where H is not positive definite,
     // and the fallback.
     MatJ H;
-    localHessian(pe, ws, q, b_T_goal, H);
+    localHessian(pe, ws, q, H);
     bool modified = false;
     const Joints d_newton = modifiedNewtonSolve<Scalar, kDof>(H, b0, modified);
     // The early exit stops only at a minimum of P: at a saddle or a maximum
@@ -363,11 +380,11 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     const bool newton =
         use_newton && (!modified || it >= kFastFlowIterations) && d_newton.allFinite();
     // A_e = ws.A (the gain-weighted system's; the Hessian leaves it alone):
-    // its lower triangle is what the factorisation reads. Skipped where its
-    // step is not used and the work need not be fixed.
-    const bool skip_unused = kSkipUnusedLocalWork && !ws.fixed_work;
+    // its lower triangle is what the factorisation reads. Formed and solved
+    // only where its step is used, where the work need not be fixed.
     Joints d_gauss = Joints::Zero();
     if (!skip_unused || !newton) {
+      if (skip_unused) assembleGram<Scalar, Model, 0>(pe, ws, false);
       ws.chol.compute(ws.A);
       d_gauss = ws.chol.solve(b0);
     }
@@ -420,6 +437,7 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     Scalar trial_P[kFastTrials];
     bool trial_clamped[kFastTrials];
     bool agrees = first_known < kFastTrials;
+    bool polished = false;
     Scalar before = P;
     for (int n = 0; n < kFastTrials; ++n) {
       // The known trials first, then the rest in order.
@@ -435,6 +453,11 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
                  std::abs(P - Pt - predicted) <= kFastModelAgreement<Scalar> * predicted &&
                  (k == first_known || Pt <= trial_P[k - 1] + slack);
         if (skip_unused && agrees && k + 1 == kFastTrials) break;
+        // A polishable step's full trial is what the selection takes (the
+        // polish) wherever it is finite, whatever the shorter ones show.
+        polished = skip_unused && polishable && k + 1 == kFastTrials && std::isfinite(Pt) &&
+                   trials[k].allFinite();
+        if (polished) break;
       } else if (skip_unused && !polishable) {
         // Once P has risen no later trial can be taken.
         if (!(std::isfinite(Pt) && Pt <= before + slack)) break;
@@ -446,7 +469,7 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     bool found = false;
     Scalar previous = P;
     bool falling = true;
-    for (int k = 0; k < kFastTrials && !(skip_unused && agrees); ++k) {
+    for (int k = 0; k < kFastTrials && !(skip_unused && agrees) && !polished; ++k) {
       const Scalar Pt = trial_P[k];
       const Joints& trial = trials[k];
       falling = falling && std::isfinite(Pt) && Pt <= previous + slack;
@@ -463,13 +486,22 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
       if (skip_unused && !falling && !polishable) break;
     }
     const int full = kFastTrials - 1;
-    next = agrees ? trials[full] : next;
-    next_P = agrees ? trial_P[full] : next_P;
-    result.clamped = result.clamped || (agrees && trial_clamped[full]);
-    found = found || agrees;
+    const bool took_full = agrees || polished;
+    next = took_full ? trials[full] : next;
+    next_P = took_full ? trial_P[full] : next_P;
+    result.clamped = result.clamped || (took_full && trial_clamped[full]);
+    found = found || took_full;
+    // With early exit (skip_unused: not in the compact images), a full
+    // Newton step on a positive definite H shorter than
+    // kFastExitStepRatio * early_exit_qdot is the last: Newton's
+    // quadratic convergence puts its end as close to the minimum as the
+    // residual test would, one iteration (a system and a Hessian) sooner.
+    const bool settles = skip_unused && took_full && newton && !modified &&
+                         longest < kFastExitStepRatio<Scalar> * params.early_exit_qdot;
     use_newton = found;
     P = next_P;
     q = next;
+    if (settles) break;
     radius = found ? std::min(Scalar(2) * radius, kFastTrustRegion<Scalar>)
                    : radius / kFastRadiusShrink<Scalar>;
   }

@@ -43,7 +43,7 @@
       const ObstacleSet<SCALAR, kMaxObstacles>&, PlannerWorkspace<SCALAR, MODEL>&);              \
   PREFIX template bool localSystem<SCALAR, MODEL>(                                               \
       const RobotSetup<SCALAR>&, const Params<SCALAR, MODEL>&, PlannerWorkspace<SCALAR, MODEL>&, \
-      const JointVector<SCALAR, MODEL>&, const Transform<SCALAR>&, int&);                        \
+      const JointVector<SCALAR, MODEL>&, const Transform<SCALAR>&, int&, bool);                  \
   PREFIX template SCALAR potential<SCALAR, MODEL>(                                               \
       const RobotSetup<SCALAR>&, const Params<SCALAR, MODEL>&, PlannerWorkspace<SCALAR, MODEL>&, \
       const JointVector<SCALAR, MODEL>&, const Transform<SCALAR>&, int, bool);

@@ -74,7 +74,10 @@ struct Params {
   Scalar q_tolerance = Scalar(0.01);
   /// Optional early exit (never the default); 0 = off. Euler loops: stop once
   /// |qdot| < this [rad/s]. Fast solver: stop at the first iterate whose
-  /// residual is below this and that is a minimum (not a saddle or maximum).
+  /// residual is below this and that is a minimum (not a saddle or maximum);
+  /// LocalOptim also after a full Newton step at a minimum that is shorter
+  /// than 100 times this [rad] (kFastExitStepRatio; not in the Cortex-M
+  /// images, which leave out no work).
   /// With it on, a call's cost depends on its input anyway, so the obstacle
   /// terms also skip the empty slots and the POIs no obstacle reaches (the
   /// same iterates; PlannerWorkspace::fixed_work).

@@ -9,18 +9,19 @@
 namespace coop::detail {
 
 /// A and b of Eq. (10) at q (LocalOptim: the transport rows and all four
-/// POIs) with the parameters `p`. Returns true when a joint-limit weight is
-/// non-zero.
+/// POIs) with the parameters `p`; b alone where `with_a` is false (then
+/// assembleGram forms A). Returns true when a joint-limit weight is non-zero.
 template <typename Scalar, typename Model>
 bool localSystem(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p,
                  PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q,
-                 const Transform<Scalar>& b_T_goal, int& switches) {
+                 const Transform<Scalar>& b_T_goal, int& switches, bool with_a = true) {
   evaluateKinematics(robot, ws, q);
-  ws.xdot.noalias() = p.K_trp * poseError(b_T_goal, ws.b_T_obj);
+  ws.pose_error = poseError(b_T_goal, ws.b_T_obj);
+  ws.xdot.noalias() = p.K_trp * ws.pose_error;
   writeTransportRows(ws);
   for (int j = 0; j < kPoiCount; ++j) evaluatePoi(p, ws, j, switches);
   const bool limit_active = evaluateLimits(p, ws, q);
-  assembleSystem<Scalar, Model, 0>(p, ws, q);
+  assembleSystem<Scalar, Model, 0>(p, ws, q, with_a);
   return limit_active;
 }
 

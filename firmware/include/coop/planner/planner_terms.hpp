@@ -93,6 +93,7 @@ void prepareGains(const Params<Scalar, Model>& params, const GainShape& shape,
   // instead of a triangular product: a property of the parameters, fixed for
   // the call.
   ws.w1_diagonal = shape.W1;
+  ws.k_trp_diagonal = shape.K_trp;
   ws.wobs_diagonal = shape.W_obs;
   ws.L1t = upperCholeskyFactor(params.W1, ws.w1_diagonal);
   ws.Lobs_t = upperCholeskyFactor(params.W_obs, ws.wobs_diagonal);
@@ -267,18 +268,50 @@ bool evaluateLimits(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar
   return ws.lim_w.maxCoeff() > Scalar(0);
 }
 
+/// Whether the rows [kFirstRow, kStackRows) of R may be left out of A and b:
+/// where the work need not be fixed, GroupOptim's rows (no transport rows)
+/// add exact zeros where no obstacle reaches a POI (evaluatePoi). (LocalOptim's
+/// transport rows alone would sum in another order than with the zero rows:
+/// not the same bits.)
+template <typename Scalar, typename Model, int kFirstRow>
+bool zeroRowsSkipped(const PlannerWorkspace<Scalar, Model>& ws) {
+  constexpr int kRows = kStackRows - kFirstRow;
+  if constexpr (kFirstRow >= kTransportRows) {
+    return !ws.fixed_work && (ws.R.template bottomRows<kRows>().array() == Scalar(0)).all();
+  } else {
+    return false;
+  }
+}
+
+/// A (lower triangle) from the rows [kFirstRow, kStackRows) of R (left out
+/// where `skip_rows`, see zeroRowsSkipped) and the joint-space and limit
+/// terms: assembleSystem's A, also on its own for the fast LocalOptim, which
+/// forms it only in the iterations whose step uses it.
+template <typename Scalar, typename Model, int kFirstRow>
+[[gnu::always_inline]] inline void assembleGram(const Params<Scalar, Model>& params,
+                                                PlannerWorkspace<Scalar, Model>& ws,
+                                                bool skip_rows) {
+  constexpr int kRows = kStackRows - kFirstRow;
+  ws.A = params.W3;
+  ws.A.diagonal() += ws.lim_w;
+  // R^T R over whole columns of R (contiguous in memory: the dot products
+  // vectorise). The zero entries of the elbow's and wrist's rows, in the
+  // columns of the joints after their frames, cost less this way than the
+  // short per-block products that would skip them (measured: more
+  // instructions on both the host and the M7).
+  if (!skip_rows) addGramLower<Scalar, kRows, Model::kDof>(ws.R.template bottomRows<kRows>(), ws.A);
+}
+
 /// A (lower triangle) and b from the rows [first_row, kStackRows) of R, t, and
 /// the joint-space and limit terms; b alone where `with_a` is false (A left
-/// as it was: the same work on every input either way).
+/// as it was).
 template <typename Scalar, typename Model, int kFirstRow>
 void assembleSystem(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar, Model>& ws,
                     const JointVector<Scalar, Model>& q, bool with_a = true) {
   constexpr int kRows = kStackRows - kFirstRow;
+  const bool skip_rows = zeroRowsSkipped<Scalar, Model, kFirstRow>(ws);
+  if (with_a) assembleGram<Scalar, Model, kFirstRow>(params, ws, skip_rows);
   const JointVector<Scalar, Model> to_best = params.q_mpb - q;
-  if (with_a) {
-    ws.A = params.W3;
-    ws.A.diagonal() += ws.lim_w;
-  }
   if (ws.joint_terms_diagonal) {
     ws.qdot_mpb = ws.k_mpb_diagonal.cwiseProduct(to_best);
     ws.b = ws.w3_diagonal.cwiseProduct(ws.qdot_mpb);
@@ -286,20 +319,8 @@ void assembleSystem(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar
     ws.qdot_mpb.noalias() = params.K_mpb * to_best;
     ws.b.noalias() = ws.W3_K_mpb * to_best;
   }
-  // R^T R over whole columns of R (contiguous in memory: the dot products
-  // vectorise). The zero entries of the elbow's and wrist's rows, in the
-  // columns of the joints after their frames, cost less this way than the
-  // short per-block products that would skip them (measured: more
-  // instructions on both the host and the M7).
   ws.b += ws.lim_w.cwiseProduct(ws.lim_v);
-  // Where the work need not be fixed, GroupOptim's rows (no transport rows)
-  // add exact zeros where no obstacle reaches a POI (evaluatePoi): the same
-  // A and b without them. (LocalOptim's transport rows alone would sum in
-  // another order than with the zero rows: not the same bits.)
-  if constexpr (kFirstRow >= kTransportRows) {
-    if (!ws.fixed_work && (ws.R.template bottomRows<kRows>().array() == Scalar(0)).all()) return;
-  }
-  if (with_a) addGramLower<Scalar, kRows, Model::kDof>(ws.R.template bottomRows<kRows>(), ws.A);
+  if (skip_rows) return;
   ws.b.noalias() +=
       ws.R.template bottomRows<kRows>().transpose() * ws.t.template bottomRows<kRows>();
 }

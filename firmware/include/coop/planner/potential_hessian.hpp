@@ -187,15 +187,22 @@ void groupHessian(const Params<Scalar, Model>& p, PlannerWorkspace<Scalar, Model
 }
 
 /// H += J_obj^T W [J_v; Jr^-1(phi) J_w], the first half of LocalOptim's
-/// transport part (see localHessian), W = W1 K_trp, x = x~(T_goal, T_obj(q)).
+/// transport part (see localHessian), W = W1 K_trp (`diagonal`: W is, and
+/// scales rows), x = x~(T_goal, T_obj(q)).
 template <typename Scalar, typename Model>
 COOP_PLANNER_NOINLINE void addTransportGaussNewton(const PlannerWorkspace<Scalar, Model>& ws,
-                                                   const Mat6<Scalar>& W, const Vec6<Scalar>& x,
+                                                   const Mat6<Scalar>& W, bool diagonal,
+                                                   const Vec6<Scalar>& x,
                                                    JointMatrix<Scalar, Model>& H) {
   Jacobian<Scalar, Model> dx = ws.J_obj;
   dx.template bottomRows<3>() = rightJacobianInverseSO3(Vec3<Scalar>(x.template tail<3>())) *
                                 ws.J_obj.template bottomRows<3>();
-  const Jacobian<Scalar, Model> Wdx = W * dx;
+  Jacobian<Scalar, Model> Wdx;
+  if (diagonal) {
+    Wdx.noalias() = W.diagonal().asDiagonal() * dx;
+  } else {
+    Wdx.noalias() = W * dx;
+  }
   H.noalias() += ws.J_obj.transpose() * Wdx;
 }
 
@@ -212,33 +219,43 @@ COOP_PLANNER_NOINLINE void transportCurvature(const PlannerWorkspace<Scalar, Mod
 
 /// H += LocalOptim's transport part at q (see localHessian), in two
 /// functions of their own so that their locals are on the stack only while
-/// they run (COOP_PLANNER_NOINLINE).
+/// they run (COOP_PLANNER_NOINLINE). x~ is localSystem's (ws.pose_error).
 template <typename Scalar, typename Model>
 COOP_PLANNER_NOINLINE void addTransportHessian(const Params<Scalar, Model>& p,
                                                const PlannerWorkspace<Scalar, Model>& ws,
-                                               const Transform<Scalar>& b_T_goal,
                                                JointMatrix<Scalar, Model>& H) {
-  // Transport: b = J^T W x~, dx~/dq = -[J_v; Jr^-1(phi) J_w].
-  const Mat6<Scalar> W = p.W1 * p.K_trp;
-  const Vec6<Scalar> x = poseError(b_T_goal, ws.b_T_obj);
-  const Vec6<Scalar> y = W * x;
+  // Transport: b = J^T W x~, dx~/dq = -[J_v; Jr^-1(phi) J_w]. Diagonal gains
+  // (the paper's scalars; a property of the parameters, fixed for the call)
+  // multiply element-wise: the same numbers as the full products.
+#if defined(COOP_PLANNER_COMPACT)
+  const bool diagonal = false;  // the full products: less code in the flash-constrained builds
+#else
+  const bool diagonal = ws.w1_diagonal && ws.k_trp_diagonal;
+#endif
+  const Mat6<Scalar> W = gainProduct(p.W1, p.K_trp, diagonal);
+  const Vec6<Scalar>& x = ws.pose_error;
+  Vec6<Scalar> y;
+  if (diagonal) {
+    y = W.diagonal().cwiseProduct(x);
+  } else {
+    y.noalias() = W * x;
+  }
   JointMatrix<Scalar, Model> C;
   transportCurvature(ws, y, C);
-  addTransportGaussNewton(ws, W, x, H);
+  addTransportGaussNewton(ws, W, diagonal, x, H);
   H -= C;
 }
 
 /// H = -db/dq of LocalOptim's Eq. (10) at q (all four POIs and the transport
-/// term). Precondition: ws prepared with p; ws.kin, ws.b_T_obj and ws.J_obj at
-/// q (localSystem or evaluateKinematics).
+/// term). Precondition: ws prepared with p; localSystem(p) at q (ws.kin,
+/// ws.b_T_obj, ws.J_obj and ws.pose_error).
 template <typename Scalar, typename Model>
 void localHessian(const Params<Scalar, Model>& p, PlannerWorkspace<Scalar, Model>& ws,
-                  const JointVector<Scalar, Model>& q, const Transform<Scalar>& b_T_goal,
-                  JointMatrix<Scalar, Model>& H) {
+                  const JointVector<Scalar, Model>& q, JointMatrix<Scalar, Model>& H) {
   constexpr int kDof = Model::kDof;
   groupHessian(p, ws, q, H);
   addObstacleHessian(p, ws, ws.b_T_obj.p, kDof, H);
-  addTransportHessian(p, ws, b_T_goal, H);
+  addTransportHessian(p, ws, H);
 }
 
 }  // namespace coop::detail

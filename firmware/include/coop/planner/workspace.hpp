@@ -77,6 +77,7 @@ struct PlannerWorkspace {
   Mat3<Scalar> Q_obs;                ///< K_obs^T W_obs K_obs
   bool q_obs_isotropic = true;       ///< Q_obs is a multiple of the identity
   bool w1_diagonal = true;           ///< W1 is diagonal
+  bool k_trp_diagonal = true;        ///< K_trp is diagonal
   bool wobs_diagonal = true;         ///< W_obs is diagonal
   MatJ W3_K_mpb;                     ///< W3 K_mpb
   bool joint_terms_diagonal = true;  ///< W3 and K_mpb are diagonal
@@ -94,6 +95,9 @@ struct PlannerWorkspace {
   Joints qdot;        ///< the step's joint velocity [rad/s]
   Joints qdot_mpb;    ///< K_mpb (q_mpb - q) [rad/s]
   Vec6<Scalar> xdot;  ///< desired object twist of the step
+  /// x~(T_goal, T_obj(q)) at localSystem's q (LocalOptim's transport term:
+  /// its Hessian reads it instead of evaluating the log map again).
+  Vec6<Scalar> pose_error;
 
   /// GroupOptim only.
   Eigen::Matrix<Scalar, kDof, 6> Y;  ///< L^-1 J_obj^T (Gamma = L L^T)
