@@ -19,8 +19,9 @@ inline Params<double> smoothParams(double horizon) {
 inline Params<double> fastParams() { return Params<double>{}; }
 
 /// The fast solver stopping once its residual (|b|, or the KKT residual of
-/// GroupOptim's Newton phase) is below kFastEarlyExit: how a user who wants
-/// the peers' accuracy (1e-6 rad) and no more runs it.
+/// GroupOptim's Newton phase) is below kFastEarlyExit, LocalOptim also after
+/// a full Newton step shorter than kFastExitStepRatio times it: how a user
+/// who wants the peers' accuracy (1e-6 rad) and no more runs it.
 inline constexpr double kFastEarlyExit = 1e-7;
 inline Params<double> fastEarlyExitParams() {
   Params<double> p = fastParams();

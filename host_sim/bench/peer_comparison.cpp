@@ -177,7 +177,7 @@ ScenarioComparison compare(const Scenario<double>& s, bool random) {
     c.rows.push_back(coopRow("coop default (Params{}: smooth law, fast solver)",
                              local ? "coop_fast_local" : "coop_fast_group", kind, fastParams(), s,
                              ref));
-    c.rows.push_back(coopRow("coop default, early exit (residual < 1e-7)",
+    c.rows.push_back(coopRow("coop default, early exit (early_exit_qdot = 1e-7)",
                              local ? "coop_fastexit_local" : "coop_fastexit_group", kind,
                              fastEarlyExitParams(), s, ref));
     for (const PeerSpec& spec : kPeers) {
