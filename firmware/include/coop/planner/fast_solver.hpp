@@ -345,8 +345,7 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   Scalar radius = kFastTrustRegion<Scalar>;
   bool use_newton = true;
   int it = 0;
-  // Whether the work whose result is not used is left out (A_e in a Newton
-  // iteration, the trials after P has risen): only where it need not be fixed.
+  // kSkipUnusedLocalWork, where the work need not be fixed.
   const bool skip_unused = kSkipUnusedLocalWork && !ws.fixed_work;
   for (; it < params.fast_iterations; ++it) {
     (void)localSystem(robot, pe, ws, q, b_T_goal, result.convergence.switches, !skip_unused);
@@ -384,7 +383,8 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     // only where its step is used, where the work need not be fixed.
     Joints d_gauss = Joints::Zero();
     if (!skip_unused || !newton) {
-      if (skip_unused) assembleGram<Scalar, Model, 0>(pe, ws, false);
+      if (skip_unused)
+        assembleGram<Scalar, Model, 0>(pe, ws, zeroRowsSkipped<Scalar, Model, 0>(ws));
       ws.chol.compute(ws.A);
       d_gauss = ws.chol.solve(b0);
     }
@@ -469,7 +469,10 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     bool found = false;
     Scalar previous = P;
     bool falling = true;
-    for (int k = 0; k < kFastTrials && !(skip_unused && agrees) && !polished; ++k) {
+    // Where the full trial is taken without the walk (the model agrees, or
+    // the polish), the early exit leaves the walk out.
+    const bool took_full = agrees || polished;
+    for (int k = 0; k < kFastTrials && !(skip_unused && took_full); ++k) {
       const Scalar Pt = trial_P[k];
       const Joints& trial = trials[k];
       falling = falling && std::isfinite(Pt) && Pt <= previous + slack;
@@ -486,7 +489,6 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
       if (skip_unused && !falling && !polishable) break;
     }
     const int full = kFastTrials - 1;
-    const bool took_full = agrees || polished;
     next = took_full ? trials[full] : next;
     next_P = took_full ? trial_P[full] : next_P;
     result.clamped = result.clamped || (took_full && trial_clamped[full]);
