@@ -303,20 +303,43 @@ Scalar obstaclePotential(const Params<Scalar, Model>& pe, const PlannerWorkspace
 
 /// P(q) for the POIs from first_poi on; the transport term only when
 /// with_transport (LocalOptim). `pe` = gainWeightedParams, ws prepared with it.
-/// Overwrites ws.kin and ws.b_T_obj.
+/// Overwrites ws.kin and ws.b_T_obj (and, with transport, ws.trial_pose_error).
 template <typename Scalar, typename Model>
 Scalar potential(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& pe,
                  PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q,
                  const Transform<Scalar>& b_T_goal, int first_poi, bool with_transport) {
   evaluatePose(robot, ws, q);
+  // Diagonal weights (the paper's scalars; ws prepared with pe's shape)
+  // multiply element-wise: the full products add exact zeros to the same
+  // sums. The flash-constrained builds keep the full products (less code).
+#if defined(COOP_PLANNER_COMPACT)
+  constexpr bool kElementWise = false;
+#else
+  constexpr bool kElementWise = true;
+#endif
   Scalar P = Scalar(0);
   if (with_transport) {
     const Vec6<Scalar> x = poseError(b_T_goal, ws.b_T_obj);
-    P += Scalar(0.5) * x.dot(pe.W1 * x);
+#if !defined(COOP_PLANNER_COMPACT)
+    // Kept for localSystem at this pose (poseErrorAtPose), where the
+    // kinematics are kept (ws.pose_current: the work need not be fixed).
+    ws.trial_pose_error = x;
+    ws.trial_goal = b_T_goal;
+    ws.trial_pose_current = ws.pose_current;
+#endif
+    if (kElementWise && ws.w1_diagonal) {
+      P += Scalar(0.5) * x.dot(pe.W1.diagonal().cwiseProduct(x));
+    } else {
+      P += Scalar(0.5) * x.dot(pe.W1 * x);
+    }
   }
   P += pe.W_obs(0, 0) * obstaclePotential(pe, ws, first_poi);
   const JointVector<Scalar, Model> e = q - pe.q_mpb;
-  P += Scalar(0.5) * e.dot(pe.W3 * e);
+  if (kElementWise && ws.joint_terms_diagonal) {
+    P += Scalar(0.5) * e.dot(ws.w3_diagonal.cwiseProduct(e));
+  } else {
+    P += Scalar(0.5) * e.dot(pe.W3 * e);
+  }
   const Scalar m = pe.limit_margin;
   const auto u_lo = ((ws.q_lo.array() + m - q.array()) / m).eval();
   const auto u_hi = ((q.array() - (ws.q_hi.array() - m)) / m).eval();

@@ -45,19 +45,16 @@ struct ObstacleMoments {
   Scalar E = Scalar(0);                   ///< sum s d^T Q_obs d
 };
 
-/// The sums for the POI at x (base frame). `active_memory` holds, per slot,
-/// 1 where the pair's weight was > 0 in the previous step; it is updated, and
-/// the number of slots that changed is added to `switches`.
-template <typename Scalar, typename Model>
-ObstacleMoments<Scalar> obstacleMoments(
+/// obstacleMoments over the first kSlots slots (a power of two, at most the
+/// workspace's), the others left out.
+template <std::size_t kSlots, typename Scalar, typename Model>
+ObstacleMoments<Scalar> obstacleMomentsOver(
     const Params<Scalar, Model>& params, const PlannerWorkspace<Scalar, Model>& ws,
     const Vec3<Scalar>& x, typename PlannerWorkspace<Scalar, Model>::SlotArray& active_memory,
     int& switches) {
-  constexpr auto kSlots = static_cast<std::size_t>(PlannerWorkspace<Scalar, Model>::kSlots);
+  static_assert(kSlots <= static_cast<std::size_t>(PlannerWorkspace<Scalar, Model>::kSlots),
+                "a prefix of the slots");
   using Slots = std::array<Scalar, kSlots>;
-  // No slot to visit (no obstacle, and the call need not cost the same for
-  // every input): every sum is zero, and no weight was or is active.
-  if (ws.visited_slots == 0) return ObstacleMoments<Scalar>{};
   const Scalar* ox = ws.ox.data();
   const Scalar* oy = ws.oy.data();
   const Scalar* oz = ws.oz.data();
@@ -129,6 +126,35 @@ ObstacleMoments<Scalar> obstacleMoments(
     m.E = fixedSum(e);
   }
   return m;
+}
+
+/// The sums for the POI at x (base frame). `active_memory` holds, per slot,
+/// 1 where the pair's weight was > 0 in the previous step; it is updated, and
+/// the number of slots that changed is added to `switches`.
+template <typename Scalar, typename Model>
+ObstacleMoments<Scalar> obstacleMoments(
+    const Params<Scalar, Model>& params, const PlannerWorkspace<Scalar, Model>& ws,
+    const Vec3<Scalar>& x, typename PlannerWorkspace<Scalar, Model>::SlotArray& active_memory,
+    int& switches) {
+  constexpr auto kSlots = static_cast<std::size_t>(PlannerWorkspace<Scalar, Model>::kSlots);
+  // No slot to visit (no obstacle, and the call need not cost the same for
+  // every input): every sum is zero, and no weight was or is active.
+  if (ws.visited_slots == 0) return ObstacleMoments<Scalar>{};
+#if !defined(COOP_PLANNER_COMPACT)
+  // Where the work need not be fixed the live slots come first (prepare):
+  // the shortest power-of-two prefix that holds them gives the same sums.
+  // The slots after it are empty and add exact zeros, and fixedSum's order
+  // over a prefix of half the slots is its order over all of them with
+  // those zeros left out. Not in the flash-constrained builds.
+  const auto visited = static_cast<std::size_t>(ws.visited_slots);
+  if (visited <= kSlots / 4) {
+    return obstacleMomentsOver<kSlots / 4>(params, ws, x, active_memory, switches);
+  }
+  if (visited <= kSlots / 2) {
+    return obstacleMomentsOver<kSlots / 2>(params, ws, x, active_memory, switches);
+  }
+#endif
+  return obstacleMomentsOver<kSlots>(params, ws, x, active_memory, switches);
 }
 
 }  // namespace coop::detail

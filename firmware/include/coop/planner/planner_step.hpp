@@ -16,7 +16,7 @@ bool localSystem(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p
                  PlannerWorkspace<Scalar, Model>& ws, const JointVector<Scalar, Model>& q,
                  const Transform<Scalar>& b_T_goal, int& switches, bool with_a = true) {
   evaluateKinematics(robot, ws, q);
-  ws.pose_error = poseError(b_T_goal, ws.b_T_obj);
+  ws.pose_error = poseErrorAtPose(ws, b_T_goal);
   ws.xdot.noalias() = p.K_trp * ws.pose_error;
   writeTransportRows(ws);
   for (int j = 0; j < kPoiCount; ++j) evaluatePoi(p, ws, j, switches);

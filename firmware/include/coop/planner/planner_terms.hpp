@@ -198,9 +198,27 @@ void evaluatePose(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar, Mode
   if (!ws.fixed_work && ws.pose_current && sameBits(q, ws.kin_q)) return;
   forwardKinematics(ws.kin, q);
   ws.b_T_obj = ws.kin.tcp * robot.ee_T_obj;
+#if !defined(COOP_PLANNER_COMPACT)
+  ws.trial_pose_current = false;
+#endif
   ws.pose_current = !ws.fixed_work;
   ws.jacobian_current = false;
   if (ws.pose_current) ws.kin_q = q;
+}
+
+/// x~(b_T_goal, ws.b_T_obj): potential()'s where it evaluated it at these
+/// kinematics for the same goal (ws.trial_pose_current; the same bits), else
+/// the log map's.
+template <typename Scalar, typename Model>
+Vec6<Scalar> poseErrorAtPose(const PlannerWorkspace<Scalar, Model>& ws,
+                             const Transform<Scalar>& b_T_goal) {
+#if !defined(COOP_PLANNER_COMPACT)
+  if (ws.trial_pose_current && sameBits(b_T_goal.R, ws.trial_goal.R) &&
+      sameBits(b_T_goal.p, ws.trial_goal.p)) {
+    return ws.trial_pose_error;
+  }
+#endif
+  return poseError(b_T_goal, ws.b_T_obj);
 }
 
 /// Forward kinematics, object pose and J_obj at q (skipped as evaluatePose).

@@ -78,34 +78,128 @@ bool obstacleHessianMoments(const Params<Scalar, Model>& p,
   return in_reach;
 }
 
-/// H -= the obstacle terms' part for the POI at x (base frame), moved by
-/// joints 1..last_joint: G (Jv^T M Jv + C_v(D)), the Hessian of P's
-/// obstacle term through the POI's motion (addPointHessian). ws.kin at the
-/// iterate. Precondition: G = W_obs K_obs is a multiple of I (the
-/// gain-weighted parameters', gainWeightedParams), so that G M is symmetric.
+#if !defined(COOP_PLANNER_COMPACT)
+/// The obstacle terms' second-order moments of every POI (index j as
+/// kAllPois; positions poiAt(ws, j)).
+template <typename Scalar>
+struct PoiHessianMoments {
+  std::array<Mat3<Scalar>, kPoiCount> M;
+  std::array<Vec3<Scalar>, kPoiCount> D;
+  std::array<bool, kPoiCount> in_reach;
+};
+
+/// obstacleHessianMoments for every POI at once, the POIs in the lanes of
+/// small arrays, a slot at a time: each lane does obstacleHessianMoments'
+/// operations in its order (the same bits), and the compiler vectorises the
+/// lanes, where the one-POI loop's nine running sums spilled to the stack.
+/// Host builds only: the flash-constrained ones keep the one-POI loop
+/// (less code, and no moments of four POIs on the M7 image's stack).
+template <typename Scalar, typename Model>
+void allObstacleHessianMoments(const Params<Scalar, Model>& p,
+                               const PlannerWorkspace<Scalar, Model>& ws,
+                               PoiHessianMoments<Scalar>& out) {
+  using PoiArray = Eigen::Array<Scalar, kPoiCount, 1>;
+  PoiArray px, py, pz;
+  for (int j = 0; j < kPoiCount; ++j) {
+    const Vec3<Scalar> x = poiAt(ws, j);
+    px(j) = x.x();
+    py(j) = x.y();
+    pz(j) = x.z();
+  }
+  const Scalar band = p.obstacle_band;
+  PoiArray mxx = PoiArray::Zero(), myy = PoiArray::Zero(), mzz = PoiArray::Zero();
+  PoiArray mxy = PoiArray::Zero(), mxz = PoiArray::Zero(), myz = PoiArray::Zero();
+  PoiArray sdx = PoiArray::Zero(), sdy = PoiArray::Zero(), sdz = PoiArray::Zero();
+  PoiArray reach = PoiArray::Zero();  // the largest c: > 0 where some slot reaches the POI
+  for (int n = 0; n < ws.visited_slots; ++n) {
+    const Scalar ux = ws.ux(n), uy = ws.uy(n), uz = ws.uz(n);
+    const PoiArray rx = px - ws.ox(n);
+    const PoiArray ry = py - ws.oy(n);
+    const PoiArray rz = pz - ws.oz(n);
+    const PoiArray along = rx * ux + ry * uy + rz * uz;
+    const PoiArray dx = rx - along * ux;
+    const PoiArray dy = ry - along * uy;
+    const PoiArray dz = rz - along * uz;
+    const PoiArray r2 = dx * dx + dy * dy + dz * dz;
+    // std::sqrt per lane: Eigen's float packets take an approximate sqrt
+    // (EIGEN_FAST_MATH), not the one-POI loop's correctly rounded one.
+    PoiArray r;
+    for (int j = 0; j < kPoiCount; ++j) r(j) = std::sqrt(r2(j));
+    const PoiArray c = ((p.r_obs - r) / band).max(Scalar(0)).min(Scalar(1));
+    reach = reach.max(c);
+    const PoiArray s = ws.in_use(n) * (c * c * (Scalar(3) - Scalar(2) * c));
+    const PoiArray w = ws.in_use(n) * (-Scalar(6) * c * (Scalar(1) - c) / band) /
+                       r.max(std::numeric_limits<Scalar>::min());
+    mxx += s * (Scalar(1) - ux * ux) + w * dx * dx;
+    myy += s * (Scalar(1) - uy * uy) + w * dy * dy;
+    mzz += s * (Scalar(1) - uz * uz) + w * dz * dz;
+    mxy += w * dx * dy - s * ux * uy;
+    mxz += w * dx * dz - s * ux * uz;
+    myz += w * dy * dz - s * uy * uz;
+    sdx += s * dx;
+    sdy += s * dy;
+    sdz += s * dz;
+  }
+  for (int j = 0; j < kPoiCount; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    out.M[k] << mxx(j), mxy(j), mxz(j), mxy(j), myy(j), myz(j), mxz(j), myz(j), mzz(j);
+    out.D[k] = Vec3<Scalar>(sdx(j), sdy(j), sdz(j));
+    out.in_reach[k] = reach(j) > Scalar(0);
+  }
+}
+#endif
+
+/// H -= the obstacle terms' part for the POI at x (base frame) with the
+/// moments M and D (obstacleHessianMoments), moved by joints 1..last_joint:
+/// G (Jv^T M Jv + C_v(D)), the Hessian of P's obstacle term through the
+/// POI's motion (addPointHessian). ws.kin at the iterate. Precondition:
+/// G = W_obs K_obs is a multiple of I (the gain-weighted parameters',
+/// gainWeightedParams), so that G M is symmetric.
 template <typename Scalar, typename Model>
 void addObstacleHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
-                        const Vec3<Scalar>& x, int last_joint, JointMatrix<Scalar, Model>& H) {
-  Mat3<Scalar> M;
-  Vec3<Scalar> D;
-  // Out of every obstacle's reach M = 0 and D = 0: the terms below add exact
-  // zeros. Skipped only where the work need not be fixed (ws.fixed_work).
-  if (!obstacleHessianMoments(p, ws, x, M, D) && !ws.fixed_work) return;
+                        const Vec3<Scalar>& x, int last_joint, const Mat3<Scalar>& M,
+                        const Vec3<Scalar>& D, JointMatrix<Scalar, Model>& H) {
   const Scalar g = p.W_obs(0, 0) * p.K_obs(0, 0);
   addPointHessian(ws.kin, last_joint, x, Mat3<Scalar>(-g * M), Vec3<Scalar>(-g * D), H);
 }
 
-/// dq^T (the obstacle terms' part of H) dq for the POI at x, moved by joints
-/// 1..last_joint, with the sums m of dq (directional_motion.hpp):
-/// -(v^T G M v + (G D) . a), the same terms as addObstacleHessian's
-/// contracted with dq twice.
+/// H -= the obstacle terms' part of the POIs from kGroupFirstPoi on, then
+/// (with_object) the object POI's. Out of every obstacle's reach M = 0 and
+/// D = 0: those terms add exact zeros, and are skipped where the work need
+/// not be fixed (ws.fixed_work).
 template <typename Scalar, typename Model>
-Scalar obstacleCurvature(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
-                         const Vec3<Scalar>& x, int last_joint,
+void addObstacleHessians(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
+                         bool with_object, JointMatrix<Scalar, Model>& H) {
+#if !defined(COOP_PLANNER_COMPACT)
+  PoiHessianMoments<Scalar> moments;
+  allObstacleHessianMoments(p, ws, moments);
+#endif
+  for (int n = kGroupFirstPoi; n <= kPoiCount; ++n) {
+    const int j = n < kPoiCount ? n : 0;  // the object POI (index 0) last
+    if (j == 0 && !with_object) break;
+    const auto k = static_cast<std::size_t>(j);
+    const Vec3<Scalar> x = poiAt(ws, j);
+    const int last = poiLastJoint<Model>(kAllPois[k]);
+#if !defined(COOP_PLANNER_COMPACT)
+    if (!moments.in_reach[k] && !ws.fixed_work) continue;
+    addObstacleHessian(p, ws, x, last, moments.M[k], moments.D[k], H);
+#else
+    Mat3<Scalar> M;
+    Vec3<Scalar> D;
+    if (!obstacleHessianMoments(p, ws, x, M, D) && !ws.fixed_work) continue;
+    addObstacleHessian(p, ws, x, last, M, D, H);
+#endif
+  }
+}
+
+/// dq^T (the obstacle terms' part of H) dq for the POI at x, moved by joints
+/// 1..last_joint, with its moments M and D and the sums m of dq
+/// (directional_motion.hpp): -(v^T G M v + (G D) . a), the same terms as
+/// addObstacleHessian's contracted with dq twice.
+template <typename Scalar, typename Model>
+Scalar obstacleCurvature(const Params<Scalar, Model>& p, const Vec3<Scalar>& x, int last_joint,
+                         const Mat3<Scalar>& M, const Vec3<Scalar>& D,
                          const DirectionalMotion<Scalar, Model>& m) {
-  Mat3<Scalar> M;
-  Vec3<Scalar> D;
-  if (!obstacleHessianMoments(p, ws, x, M, D) && !ws.fixed_work) return Scalar(0);
   const PointMotion<Scalar> motion = pointMotion(m, last_joint, x);
   const Mat3<Scalar> G = p.W_obs * p.K_obs;
   return -(motion.v.dot(G * (M * motion.v)) + (G * D).dot(motion.a));
@@ -161,10 +255,25 @@ COOP_PLANNER_NOINLINE Scalar groupCurvature(const Params<Scalar, Model>& p,
   DirectionalMotion<Scalar, Model> m;
   directionalMotion(ws.kin, dq, m);
   Scalar c = jointCurvature(p, ws, q, dq);
+#if !defined(COOP_PLANNER_COMPACT)
+  PoiHessianMoments<Scalar> moments;
+  allObstacleHessianMoments(p, ws, moments);
+#endif
   for (int j = kGroupFirstPoi; j < kPoiCount; ++j) {
-    const int last = poiLastJoint<Model>(kAllPois[static_cast<std::size_t>(j)]);
+    const auto k = static_cast<std::size_t>(j);
+    const int last = poiLastJoint<Model>(kAllPois[k]);
     const Vec3<Scalar> x = poiAt(ws, j);
-    c += obstacleCurvature(p, ws, x, last, m);
+    // Out of every obstacle's reach the term is an exact zero (as in
+    // addObstacleHessians).
+#if !defined(COOP_PLANNER_COMPACT)
+    if (!moments.in_reach[k] && !ws.fixed_work) continue;
+    c += obstacleCurvature(p, x, last, moments.M[k], moments.D[k], m);
+#else
+    Mat3<Scalar> M;
+    Vec3<Scalar> D;
+    if (!obstacleHessianMoments(p, ws, x, M, D) && !ws.fixed_work) continue;
+    c += obstacleCurvature(p, x, last, M, D, m);
+#endif
   }
   const PointMotion<Scalar> object = pointMotion(m, Model::kDof, ws.b_T_obj.p);
   const Vec3<Scalar> alpha = m.alpha[static_cast<std::size_t>(Model::kDof - 1)];
@@ -179,11 +288,7 @@ void groupHessian(const Params<Scalar, Model>& p, PlannerWorkspace<Scalar, Model
                   const JointVector<Scalar, Model>& q, JointMatrix<Scalar, Model>& H) {
   H.setZero();
   addJointHessian(p, ws, q, H);
-  for (int j = kGroupFirstPoi; j < kPoiCount; ++j) {
-    const Poi poi = kAllPois[static_cast<std::size_t>(j)];
-    const int last = poiLastJoint<Model>(poi);
-    addObstacleHessian(p, ws, poiAt(ws, j), last, H);
-  }
+  addObstacleHessians(p, ws, false, H);
 }
 
 /// H += J_obj^T W [J_v; Jr^-1(phi) J_w], the first half of LocalOptim's
@@ -252,9 +357,9 @@ COOP_PLANNER_NOINLINE void addTransportHessian(const Params<Scalar, Model>& p,
 template <typename Scalar, typename Model>
 void localHessian(const Params<Scalar, Model>& p, PlannerWorkspace<Scalar, Model>& ws,
                   const JointVector<Scalar, Model>& q, JointMatrix<Scalar, Model>& H) {
-  constexpr int kDof = Model::kDof;
-  groupHessian(p, ws, q, H);
-  addObstacleHessian(p, ws, ws.b_T_obj.p, kDof, H);
+  H.setZero();
+  addJointHessian(p, ws, q, H);
+  addObstacleHessians(p, ws, true, H);
   addTransportHessian(p, ws, H);
 }
 

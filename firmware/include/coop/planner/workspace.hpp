@@ -98,6 +98,16 @@ struct PlannerWorkspace {
   /// x~(T_goal, T_obj(q)) at localSystem's q (LocalOptim's transport term:
   /// its Hessian reads it instead of evaluating the log map again).
   Vec6<Scalar> pose_error;
+#if !defined(COOP_PLANNER_COMPACT)
+  /// Where the work need not be fixed (not in the flash-constrained builds):
+  /// x~(trial_goal, b_T_obj) as potential() last evaluated it, valid while
+  /// trial_pose_current (evaluatePose clears it where it moves the
+  /// kinematics). localSystem at the line search's accepted trial, which is
+  /// often the last one evaluated, reads it instead of the log map.
+  Vec6<Scalar> trial_pose_error;
+  Transform<Scalar> trial_goal{};
+  bool trial_pose_current = false;
+#endif
 
   /// GroupOptim only.
   Eigen::Matrix<Scalar, kDof, 6> Y;  ///< L^-1 J_obj^T (Gamma = L L^T)
