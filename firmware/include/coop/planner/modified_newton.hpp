@@ -24,7 +24,11 @@ template <typename Scalar, int N>
 Eigen::Matrix<Scalar, N, 1> modifiedNewtonSolve(const Eigen::Matrix<Scalar, N, N>& H,
                                                 const Eigen::Matrix<Scalar, N, 1>& b,
                                                 bool& modified) {
+  // L unit lower triangular, d the kept pivots, and C(i, k) = L(i, k) d(k):
+  // the numerator L(i, k) is divided from, kept, so that each update term is
+  // one product instead of two.
   Eigen::Matrix<Scalar, N, N> L = Eigen::Matrix<Scalar, N, N>::Identity();
+  Eigen::Matrix<Scalar, N, N> C;
   Eigen::Matrix<Scalar, N, 1> d;
   const Scalar delta = Scalar(1e-6) * std::max(H.diagonal().cwiseAbs().maxCoeff(),
                                                std::numeric_limits<Scalar>::min());
@@ -33,7 +37,7 @@ Eigen::Matrix<Scalar, N, 1> modifiedNewtonSolve(const Eigen::Matrix<Scalar, N, N
   for (int j = 0; j < N; ++j) {
     Scalar dj = H(j, j);
     COOP_UNROLL
-    for (int k = 0; k < j; ++k) dj -= L(j, k) * L(j, k) * d(k);
+    for (int k = 0; k < j; ++k) dj -= L(j, k) * C(j, k);
     const Scalar kept = std::max(std::abs(dj), delta);
     modified = modified || !(dj >= delta);
     d(j) = kept;
@@ -41,7 +45,8 @@ Eigen::Matrix<Scalar, N, 1> modifiedNewtonSolve(const Eigen::Matrix<Scalar, N, N
     for (int i = j + 1; i < N; ++i) {
       Scalar s = H(i, j);
       COOP_UNROLL
-      for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k) * d(k);
+      for (int k = 0; k < j; ++k) s -= L(i, k) * C(j, k);
+      C(i, j) = s;
       L(i, j) = s / kept;
     }
   }

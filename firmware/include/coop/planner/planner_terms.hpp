@@ -200,6 +200,7 @@ void evaluatePose(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar, Mode
   ws.b_T_obj = ws.kin.tcp * robot.ee_T_obj;
 #if !defined(COOP_PLANNER_COMPACT)
   ws.trial_pose_current = false;
+  ws.poi_jv_current.fill(false);
 #endif
   ws.pose_current = !ws.fixed_work;
   ws.jacobian_current = false;
@@ -253,15 +254,21 @@ void evaluatePoi(const Params<Scalar, Model>& params, PlannerWorkspace<Scalar, M
   const Scalar root = std::sqrt(m.S);
   // 1 / sqrt(S) for S > 0 and 0 for S = 0, without a branch or an overflow.
   const Scalar inv_root = root / std::max(m.S, std::numeric_limits<Scalar>::min());
+#if !defined(COOP_PLANNER_COMPACT)
+  LinearJacobian<Scalar, Model>& Jv = ws.poi_jv[k];
+  ws.poi_jv_current[k] = true;
+#else
+  LinearJacobian<Scalar, Model>& Jv = ws.Jv;
+#endif
   if (kAllPois[k] == Poi::kObject) {
-    ws.Jv = ws.J_obj.template topRows<3>();
+    Jv = ws.J_obj.template topRows<3>();
   } else {
-    pointLinearJacobian(ws.kin, poiLastJoint<Model>(kAllPois[k]), x, ws.Jv);
+    pointLinearJacobian(ws.kin, poiLastJoint<Model>(kAllPois[k]), x, Jv);
   }
   if (ws.wobs_diagonal) {
-    ws.R.template middleRows<3>(row).noalias() = (root * ws.Lobs_t.diagonal()).asDiagonal() * ws.Jv;
+    ws.R.template middleRows<3>(row).noalias() = (root * ws.Lobs_t.diagonal()).asDiagonal() * Jv;
   } else {
-    ws.R.template middleRows<3>(row).noalias() = (root * ws.Lobs_t) * ws.Jv;
+    ws.R.template middleRows<3>(row).noalias() = (root * ws.Lobs_t) * Jv;
   }
   const Vec3<Scalar> LtKD = ws.Lobs_tK * m.D;
   const Vec3<Scalar> target = inv_root * LtKD;

@@ -149,7 +149,7 @@ void allObstacleHessianMoments(const Params<Scalar, Model>& p,
 }
 #endif
 
-/// H -= the obstacle terms' part for the POI at x (base frame) with the
+/// H -= the obstacle terms' part for POI j at x (base frame) with the
 /// moments M and D (obstacleHessianMoments), moved by joints 1..last_joint:
 /// G (Jv^T M Jv + C_v(D)), the Hessian of P's obstacle term through the
 /// POI's motion (addPointHessian). ws.kin at the iterate. Precondition:
@@ -157,10 +157,22 @@ void allObstacleHessianMoments(const Params<Scalar, Model>& p,
 /// gainWeightedParams), so that G M is symmetric.
 template <typename Scalar, typename Model>
 void addObstacleHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
-                        const Vec3<Scalar>& x, int last_joint, const Mat3<Scalar>& M,
+                        int j, const Vec3<Scalar>& x, int last_joint, const Mat3<Scalar>& M,
                         const Vec3<Scalar>& D, JointMatrix<Scalar, Model>& H) {
   const Scalar g = p.W_obs(0, 0) * p.K_obs(0, 0);
-  addPointHessian(ws.kin, last_joint, x, Mat3<Scalar>(-g * M), Vec3<Scalar>(-g * D), H);
+  const Mat3<Scalar> S = -g * M;
+  const Vec3<Scalar> y = -g * D;
+#if !defined(COOP_PLANNER_COMPACT)
+  // POI j's Jacobian where evaluatePoi formed it at these kinematics.
+  const auto k = static_cast<std::size_t>(j);
+  if (ws.poi_jv_current[k]) {
+    addPointHessian(ws.kin, last_joint, ws.poi_jv[k], S, y, H);
+    return;
+  }
+#else
+  (void)j;
+#endif
+  addPointHessian(ws.kin, last_joint, x, S, y, H);
 }
 
 /// H -= the obstacle terms' part of the POIs from kGroupFirstPoi on, then
@@ -182,12 +194,12 @@ void addObstacleHessians(const Params<Scalar, Model>& p, const PlannerWorkspace<
     const int last = poiLastJoint<Model>(kAllPois[k]);
 #if !defined(COOP_PLANNER_COMPACT)
     if (!moments.in_reach[k] && !ws.fixed_work) continue;
-    addObstacleHessian(p, ws, x, last, moments.M[k], moments.D[k], H);
+    addObstacleHessian(p, ws, j, x, last, moments.M[k], moments.D[k], H);
 #else
     Mat3<Scalar> M;
     Vec3<Scalar> D;
     if (!obstacleHessianMoments(p, ws, x, M, D) && !ws.fixed_work) continue;
-    addObstacleHessian(p, ws, x, last, M, D, H);
+    addObstacleHessian(p, ws, j, x, last, M, D, H);
 #endif
   }
 }

@@ -44,6 +44,13 @@ struct PlannerWorkspace {
   bool pose_current = false;
   bool jacobian_current = false;
   LinearJacobian<Scalar, Model> Jv;  ///< 3 x kDof, scratch for one POI
+#if !defined(COOP_PLANNER_COMPACT)
+  /// Host builds: each POI's linear Jacobian as evaluatePoi last formed it
+  /// (instead of the scratch Jv), valid while poi_jv_current[j] (evaluatePose
+  /// clears it where it moves the kinematics): the obstacle Hessian reads it.
+  std::array<LinearJacobian<Scalar, Model>, kPoiCount> poi_jv;
+  std::array<bool, kPoiCount> poi_jv_current{};
+#endif
 
   /// Stacked rows R (kStackRows x kDof) and targets t (kStackRows).
   Eigen::Matrix<Scalar, kStackRows, kDof> R;
