@@ -274,14 +274,9 @@ Scalar obstaclePotential(const Params<Scalar, Model>& pe, const PlannerWorkspace
   Scalar obs = Scalar(0);
   if (ws.visited_slots == 0) return obs;
 #if !defined(COOP_PLANNER_COMPACT)
-  using PoiArray = Eigen::Array<Scalar, kPoiCount, 1>;
+  using PoiArray = PoiCoordinates<Scalar>;
   PoiArray px, py, pz;
-  for (int j = 0; j < kPoiCount; ++j) {
-    const Vec3<Scalar> x = poiAt(ws, j);
-    px(j) = x.x();
-    py(j) = x.y();
-    pz(j) = x.z();
-  }
+  poiCoordinates(ws, px, py, pz);
   PoiArray per_poi = PoiArray::Zero();
   for (int n = 0; n < ws.visited_slots; ++n) {
     const PoiArray r = distanceFromObstacle<PoiArray>(px - ws.ox(n), py - ws.oy(n), pz - ws.oz(n),

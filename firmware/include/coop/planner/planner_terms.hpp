@@ -186,6 +186,22 @@ Vec3<Scalar> poiAt(const PlannerWorkspace<Scalar, Model>& ws, int j) {
   return ws.kin.tcp.p;
 }
 
+/// Coordinates of every POI, as arrays over the POIs (index j as kAllPois).
+template <typename Scalar>
+using PoiCoordinates = Eigen::Array<Scalar, kPoiCount, 1>;
+
+/// The POIs' positions at the current iterate (poiAt), one array per axis.
+template <typename Scalar, typename Model>
+void poiCoordinates(const PlannerWorkspace<Scalar, Model>& ws, PoiCoordinates<Scalar>& px,
+                    PoiCoordinates<Scalar>& py, PoiCoordinates<Scalar>& pz) {
+  for (int j = 0; j < kPoiCount; ++j) {
+    const Vec3<Scalar> x = poiAt(ws, j);
+    px(j) = x.x();
+    py(j) = x.y();
+    pz(j) = x.z();
+  }
+}
+
 /// Forward kinematics and the object pose at q (ws.kin, ws.b_T_obj), for the
 /// robot ws was prepared with. Where the work need not be fixed (early exit)
 /// an evaluation at the joints of the last one is skipped: it would write the

@@ -33,49 +33,115 @@ Scalar limitCurvature(Scalar u) {
   return u >= Scalar(1) ? Scalar(1) : c * c * (Scalar(9) - Scalar(8) * c);  // u h' + h
 }
 
+/// The lane operations of the obstacle Hessian's sums (addSlotToHessianSums)
+/// for Value = Scalar (one POI) or an Eigen array over the POIs (every POI
+/// at once, each lane with the one-POI operations: the same bits).
+template <typename Scalar>
+Scalar laneMax(Scalar a, Scalar b) {
+  return std::max(a, b);
+}
+template <typename Scalar, int N>
+Eigen::Array<Scalar, N, 1> laneMax(const Eigen::Array<Scalar, N, 1>& a, Scalar b) {
+  return a.max(b);
+}
+template <typename Scalar, int N>
+Eigen::Array<Scalar, N, 1> laneMax(const Eigen::Array<Scalar, N, 1>& a,
+                                   const Eigen::Array<Scalar, N, 1>& b) {
+  return a.max(b);
+}
+template <typename Scalar>
+Scalar laneMin(Scalar a, Scalar b) {
+  return std::min(a, b);
+}
+template <typename Scalar, int N>
+Eigen::Array<Scalar, N, 1> laneMin(const Eigen::Array<Scalar, N, 1>& a, Scalar b) {
+  return a.min(b);
+}
+template <typename Scalar>
+Scalar laneSqrt(Scalar a) {
+  return std::sqrt(a);
+}
+/// std::sqrt per lane: Eigen's float packets take an approximate square root
+/// (EIGEN_FAST_MATH), not the correctly rounded one of a lane alone.
+template <typename Scalar, int N>
+Eigen::Array<Scalar, N, 1> laneSqrt(const Eigen::Array<Scalar, N, 1>& a) {
+  Eigen::Array<Scalar, N, 1> r;
+  for (int j = 0; j < N; ++j) r(j) = std::sqrt(a(j));
+  return r;
+}
+
+/// Running sums of the obstacle Hessian's moments (see
+/// obstacleHessianMoments): M's six (it is symmetric), D's three, and the
+/// largest weight factor c (> 0 where some slot reaches the POI).
+template <typename Value>
+struct HessianSums {
+  Value mxx, myy, mzz, mxy, mxz, myz;
+  Value sdx, sdy, sdz;
+  Value reach;
+
+  explicit HessianSums(const Value& zero)
+      : mxx(zero),
+        myy(zero),
+        mzz(zero),
+        mxy(zero),
+        mxz(zero),
+        myz(zero),
+        sdx(zero),
+        sdy(zero),
+        sdz(zero),
+        reach(zero) {}
+};
+
+/// Slot n's terms added to the sums of the POI(s) at (px, py, pz): d the POI
+/// minus the closest obstacle point, r = |d|, c the smooth weight's clamped
+/// argument, s = h(c), w = s'(r) / r.
+template <typename Value, typename Scalar, typename Model>
+[[gnu::always_inline]] inline void addSlotToHessianSums(const Params<Scalar, Model>& p,
+                                                        const PlannerWorkspace<Scalar, Model>& ws,
+                                                        int n, const Value& px, const Value& py,
+                                                        const Value& pz, HessianSums<Value>& m) {
+  const Scalar band = p.obstacle_band;
+  const Scalar ux = ws.ux(n), uy = ws.uy(n), uz = ws.uz(n);
+  const Value rx = px - ws.ox(n);
+  const Value ry = py - ws.oy(n);
+  const Value rz = pz - ws.oz(n);
+  const Value along = rx * ux + ry * uy + rz * uz;
+  const Value dx = rx - along * ux;
+  const Value dy = ry - along * uy;
+  const Value dz = rz - along * uz;
+  const Value r = laneSqrt(Value(dx * dx + dy * dy + dz * dz));
+  const Value c = laneMin(laneMax(Value((p.r_obs - r) / band), Scalar(0)), Scalar(1));
+  m.reach = laneMax(m.reach, c);
+  const Value s = ws.in_use(n) * (c * c * (Scalar(3) - Scalar(2) * c));
+  const Value w = ws.in_use(n) * (-Scalar(6) * c * (Scalar(1) - c) / band) /
+                  laneMax(r, std::numeric_limits<Scalar>::min());
+  m.mxx += s * (Scalar(1) - ux * ux) + w * dx * dx;
+  m.myy += s * (Scalar(1) - uy * uy) + w * dy * dy;
+  m.mzz += s * (Scalar(1) - uz * uz) + w * dz * dz;
+  m.mxy += w * dx * dy - s * ux * uy;
+  m.mxz += w * dx * dz - s * ux * uz;
+  m.myz += w * dy * dz - s * uy * uz;
+  m.sdx += s * dx;
+  m.sdy += s * dy;
+  m.sdz += s * dz;
+}
+
 /// The obstacle terms' second-order moments for the POI at x (base frame):
 /// M = sum s (I - u u^T) + w d d^T (w = s'(r) / r) and D = sum s d. Returns
 /// false where no slot reaches x (then M = 0 and D = 0). One pass over the
-/// slots with nine running sums (M is symmetric: six), no per-slot arrays:
-/// the Hessian sits under the polish's frames, at the M7 image's stack
-/// high-water mark.
+/// slots with nine running sums, no per-slot arrays: the Hessian sits under
+/// the polish's frames, at the M7 image's stack high-water mark.
 template <typename Scalar, typename Model>
 bool obstacleHessianMoments(const Params<Scalar, Model>& p,
                             const PlannerWorkspace<Scalar, Model>& ws, const Vec3<Scalar>& x,
                             Mat3<Scalar>& M, Vec3<Scalar>& D) {
-  const Scalar band = p.obstacle_band;
-  Scalar mxx = Scalar(0), myy = Scalar(0), mzz = Scalar(0);
-  Scalar mxy = Scalar(0), mxz = Scalar(0), myz = Scalar(0);
-  Scalar sdx = Scalar(0), sdy = Scalar(0), sdz = Scalar(0);
-  bool in_reach = false;  // some slot's c != 0: M or D can be non-zero
+  HessianSums<Scalar> m(Scalar(0));
   for (int n = 0; n < ws.visited_slots; ++n) {
-    const Scalar ux = ws.ux(n), uy = ws.uy(n), uz = ws.uz(n);
-    const Scalar rx = x.x() - ws.ox(n);
-    const Scalar ry = x.y() - ws.oy(n);
-    const Scalar rz = x.z() - ws.oz(n);
-    const Scalar along = rx * ux + ry * uy + rz * uz;
-    const Scalar dx = rx - along * ux;
-    const Scalar dy = ry - along * uy;
-    const Scalar dz = rz - along * uz;
-    const Scalar r = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const Scalar c = std::min(std::max((p.r_obs - r) / band, Scalar(0)), Scalar(1));
-    in_reach = in_reach || c != Scalar(0);
-    const Scalar s = ws.in_use(n) * (c * c * (Scalar(3) - Scalar(2) * c));
-    const Scalar w = ws.in_use(n) * (-Scalar(6) * c * (Scalar(1) - c) / band) /
-                     std::max(r, std::numeric_limits<Scalar>::min());
-    mxx += s * (Scalar(1) - ux * ux) + w * dx * dx;
-    myy += s * (Scalar(1) - uy * uy) + w * dy * dy;
-    mzz += s * (Scalar(1) - uz * uz) + w * dz * dz;
-    mxy += w * dx * dy - s * ux * uy;
-    mxz += w * dx * dz - s * ux * uz;
-    myz += w * dy * dz - s * uy * uz;
-    sdx += s * dx;
-    sdy += s * dy;
-    sdz += s * dz;
+    addSlotToHessianSums(p, ws, n, x.x(), x.y(), x.z(), m);
   }
-  M << mxx, mxy, mxz, mxy, myy, myz, mxz, myz, mzz;
-  D = Vec3<Scalar>(sdx, sdy, sdz);
-  return in_reach;
+  M << m.mxx, m.mxy, m.mxz, m.mxy, m.myy, m.myz, m.mxz, m.myz, m.mzz;
+  D = Vec3<Scalar>(m.sdx, m.sdy, m.sdz);
+  return m.reach > Scalar(0);
 }
 
 #if !defined(COOP_PLANNER_COMPACT)
@@ -89,62 +155,25 @@ struct PoiHessianMoments {
 };
 
 /// obstacleHessianMoments for every POI at once, the POIs in the lanes of
-/// small arrays, a slot at a time: each lane does obstacleHessianMoments'
-/// operations in its order (the same bits), and the compiler vectorises the
-/// lanes, where the one-POI loop's nine running sums spilled to the stack.
-/// Host builds only: the flash-constrained ones keep the one-POI loop
-/// (less code, and no moments of four POIs on the M7 image's stack).
+/// small arrays, a slot at a time: the same bits, and the lanes vectorise
+/// where the one-POI loop's nine running sums spilled to the stack. Host
+/// builds only: the flash-constrained ones keep the one-POI loop (less code,
+/// and no moments of four POIs on the M7 image's stack).
 template <typename Scalar, typename Model>
 void allObstacleHessianMoments(const Params<Scalar, Model>& p,
                                const PlannerWorkspace<Scalar, Model>& ws,
                                PoiHessianMoments<Scalar>& out) {
-  using PoiArray = Eigen::Array<Scalar, kPoiCount, 1>;
+  using PoiArray = PoiCoordinates<Scalar>;
   PoiArray px, py, pz;
-  for (int j = 0; j < kPoiCount; ++j) {
-    const Vec3<Scalar> x = poiAt(ws, j);
-    px(j) = x.x();
-    py(j) = x.y();
-    pz(j) = x.z();
-  }
-  const Scalar band = p.obstacle_band;
-  PoiArray mxx = PoiArray::Zero(), myy = PoiArray::Zero(), mzz = PoiArray::Zero();
-  PoiArray mxy = PoiArray::Zero(), mxz = PoiArray::Zero(), myz = PoiArray::Zero();
-  PoiArray sdx = PoiArray::Zero(), sdy = PoiArray::Zero(), sdz = PoiArray::Zero();
-  PoiArray reach = PoiArray::Zero();  // the largest c: > 0 where some slot reaches the POI
-  for (int n = 0; n < ws.visited_slots; ++n) {
-    const Scalar ux = ws.ux(n), uy = ws.uy(n), uz = ws.uz(n);
-    const PoiArray rx = px - ws.ox(n);
-    const PoiArray ry = py - ws.oy(n);
-    const PoiArray rz = pz - ws.oz(n);
-    const PoiArray along = rx * ux + ry * uy + rz * uz;
-    const PoiArray dx = rx - along * ux;
-    const PoiArray dy = ry - along * uy;
-    const PoiArray dz = rz - along * uz;
-    const PoiArray r2 = dx * dx + dy * dy + dz * dz;
-    // std::sqrt per lane: Eigen's float packets take an approximate sqrt
-    // (EIGEN_FAST_MATH), not the one-POI loop's correctly rounded one.
-    PoiArray r;
-    for (int j = 0; j < kPoiCount; ++j) r(j) = std::sqrt(r2(j));
-    const PoiArray c = ((p.r_obs - r) / band).max(Scalar(0)).min(Scalar(1));
-    reach = reach.max(c);
-    const PoiArray s = ws.in_use(n) * (c * c * (Scalar(3) - Scalar(2) * c));
-    const PoiArray w = ws.in_use(n) * (-Scalar(6) * c * (Scalar(1) - c) / band) /
-                       r.max(std::numeric_limits<Scalar>::min());
-    mxx += s * (Scalar(1) - ux * ux) + w * dx * dx;
-    myy += s * (Scalar(1) - uy * uy) + w * dy * dy;
-    mzz += s * (Scalar(1) - uz * uz) + w * dz * dz;
-    mxy += w * dx * dy - s * ux * uy;
-    mxz += w * dx * dz - s * ux * uz;
-    myz += w * dy * dz - s * uy * uz;
-    sdx += s * dx;
-    sdy += s * dy;
-    sdz += s * dz;
-  }
+  poiCoordinates(ws, px, py, pz);
+  HessianSums<PoiArray> m(PoiArray::Zero());
+  for (int n = 0; n < ws.visited_slots; ++n) addSlotToHessianSums(p, ws, n, px, py, pz, m);
   for (int j = 0; j < kPoiCount; ++j) {
     const auto k = static_cast<std::size_t>(j);
-    out.M[k] << mxx(j), mxy(j), mxz(j), mxy(j), myy(j), myz(j), mxz(j), myz(j), mzz(j);
-    out.D[k] = Vec3<Scalar>(sdx(j), sdy(j), sdz(j));
-    out.in_reach[k] = reach(j) > Scalar(0);
+    out.M[k] << m.mxx(j), m.mxy(j), m.mxz(j), m.mxy(j), m.myy(j), m.myz(j), m.mxz(j), m.myz(j),
+        m.mzz(j);
+    out.D[k] = Vec3<Scalar>(m.sdx(j), m.sdy(j), m.sdz(j));
+    out.in_reach[k] = m.reach(j) > Scalar(0);
   }
 }
 #endif

@@ -76,6 +76,37 @@ void contractedJacobianDerivative(const KinematicsData<Scalar, Model>& data, int
   }
 }
 
+namespace detail {
+
+/// addPointHessian's work, with column k of Jv from column(k, z_k).
+template <typename Scalar, typename Model, typename Column>
+[[gnu::always_inline]] inline void addPointHessianColumns(const KinematicsData<Scalar, Model>& data,
+                                                          int last_joint, const Column& column,
+                                                          const Mat3<Scalar>& S,
+                                                          const Vec3<Scalar>& y,
+                                                          JointMatrix<Scalar, Model>& H) {
+  constexpr auto kDof = static_cast<std::size_t>(Model::kDof);
+  std::array<Vec3<Scalar>, kDof> jv;
+  std::array<Vec3<Scalar>, kDof> w;
+  const auto last = static_cast<std::size_t>(last_joint);
+  for (std::size_t k = 0; k < last; ++k) {
+    const Vec3<Scalar> z = data.frames[k + 1].R.col(2);
+    jv[k] = column(k, z);
+    w[k] = S * jv[k] + y.cross(z);
+  }
+  for (std::size_t k = 0; k < last; ++k) {
+    const auto col_k = static_cast<Eigen::Index>(k);
+    for (std::size_t i = 0; i <= k; ++i) {
+      const auto col_i = static_cast<Eigen::Index>(i);
+      const Scalar h = jv[k].dot(w[i]);
+      H(col_k, col_i) += h;
+      if (i < k) H(col_i, col_k) += h;
+    }
+  }
+}
+
+}  // namespace detail
+
 /// H += Jv^T S Jv + d(Jv^T y)/dq: the Hessian with respect to q of f(p(q))
 /// for the point p moved by joints 1..last_joint (Jv its linear Jacobian,
 /// pointLinearJacobian), where f has gradient y and symmetric Hessian S at p.
@@ -84,42 +115,28 @@ void contractedJacobianDerivative(const KinematicsData<Scalar, Model>& data, int
 /// both terms are Jv_k . w_i: one 3-vector per joint and a dot product per
 /// entry of the lower triangle, only over the joints that move p (the
 /// others' rows and columns are zero and H keeps them). Both triangles are
-/// written. Jv: pointLinearJacobian(data, last_joint, p, .). Precondition as
-/// pointJacobianDerivative.
-template <typename Scalar, typename Model>
-void addPointHessian(const KinematicsData<Scalar, Model>& data, int last_joint,
-                     const LinearJacobian<Scalar, Model>& Jv, const Mat3<Scalar>& S,
-                     const Vec3<Scalar>& y, JointMatrix<Scalar, Model>& H) {
-  constexpr auto kDof = static_cast<std::size_t>(Model::kDof);
-  std::array<Vec3<Scalar>, kDof> w;
-  const auto last = static_cast<std::size_t>(last_joint);
-  for (std::size_t k = 0; k < last; ++k) {
-    const Vec3<Scalar> z = data.frames[k + 1].R.col(2);
-    const Vec3<Scalar> jv = Jv.col(static_cast<Eigen::Index>(k));
-    w[k] = S * jv + y.cross(z);
-  }
-  for (std::size_t k = 0; k < last; ++k) {
-    const auto col_k = static_cast<Eigen::Index>(k);
-    const Vec3<Scalar> jv = Jv.col(col_k);
-    for (std::size_t i = 0; i <= k; ++i) {
-      const auto col_i = static_cast<Eigen::Index>(i);
-      const Scalar h = jv.dot(w[i]);
-      H(col_k, col_i) += h;
-      if (i < k) H(col_i, col_k) += h;
-    }
-  }
-}
-
-/// addPointHessian for the point p: its linear Jacobian evaluated here
-/// (pointLinearJacobian). The overload above takes it where the caller has
-/// it already (the same bits).
+/// written. Precondition as pointJacobianDerivative.
 template <typename Scalar, typename Model>
 void addPointHessian(const KinematicsData<Scalar, Model>& data, int last_joint,
                      const Vec3<Scalar>& p, const Mat3<Scalar>& S, const Vec3<Scalar>& y,
                      JointMatrix<Scalar, Model>& H) {
-  LinearJacobian<Scalar, Model> Jv;
-  pointLinearJacobian(data, last_joint, p, Jv);
-  addPointHessian(data, last_joint, Jv, S, y, H);
+  const auto column = [&](std::size_t k, const Vec3<Scalar>& z) {
+    return Vec3<Scalar>(z.cross(p - data.frames[k + 1].p));
+  };
+  detail::addPointHessianColumns(data, last_joint, column, S, y, H);
+}
+
+/// addPointHessian with the point's linear Jacobian Jv already evaluated
+/// (pointLinearJacobian(data, last_joint, p, Jv): the same columns, the same
+/// bits), where the caller has it.
+template <typename Scalar, typename Model>
+void addPointHessian(const KinematicsData<Scalar, Model>& data, int last_joint,
+                     const LinearJacobian<Scalar, Model>& Jv, const Mat3<Scalar>& S,
+                     const Vec3<Scalar>& y, JointMatrix<Scalar, Model>& H) {
+  const auto column = [&](std::size_t k, const Vec3<Scalar>&) {
+    return Vec3<Scalar>(Jv.col(static_cast<Eigen::Index>(k)));
+  };
+  detail::addPointHessianColumns(data, last_joint, column, S, y, H);
 }
 
 }  // namespace coop
