@@ -178,6 +178,44 @@ void allObstacleHessianMoments(const Params<Scalar, Model>& p,
 }
 #endif
 
+/// The obstacle Hessian's moments POI by POI (obstacleHessianMoments), for
+/// the Hessian and the curvature: host builds form all four at once
+/// (allObstacleHessianMoments), the flash-constrained ones each POI when it
+/// is asked for (no four POIs' moments on the M7 image's stack).
+template <typename Scalar, typename Model>
+class ObstacleHessianMomentsByPoi {
+ public:
+  ObstacleHessianMomentsByPoi(const Params<Scalar, Model>& p,
+                              const PlannerWorkspace<Scalar, Model>& ws)
+      : p_(p), ws_(ws) {
+#if !defined(COOP_PLANNER_COMPACT)
+    allObstacleHessianMoments(p, ws, all_);
+#endif
+  }
+
+  /// M and D of POI j, at x = poiAt(ws, j). Returns false where no slot
+  /// reaches it (then M = 0 and D = 0).
+  bool of(int j, const Vec3<Scalar>& x, Mat3<Scalar>& M, Vec3<Scalar>& D) const {
+#if !defined(COOP_PLANNER_COMPACT)
+    (void)x;
+    const auto k = static_cast<std::size_t>(j);
+    M = all_.M[k];
+    D = all_.D[k];
+    return all_.in_reach[k];
+#else
+    (void)j;
+    return obstacleHessianMoments(p_, ws_, x, M, D);
+#endif
+  }
+
+ private:
+  const Params<Scalar, Model>& p_;
+  const PlannerWorkspace<Scalar, Model>& ws_;
+#if !defined(COOP_PLANNER_COMPACT)
+  PoiHessianMoments<Scalar> all_;
+#endif
+};
+
 /// H -= the obstacle terms' part for POI j at x (base frame) with the
 /// moments M and D (obstacleHessianMoments), moved by joints 1..last_joint:
 /// G (Jv^T M Jv + C_v(D)), the Hessian of P's obstacle term through the
@@ -211,25 +249,16 @@ void addObstacleHessian(const Params<Scalar, Model>& p, const PlannerWorkspace<S
 template <typename Scalar, typename Model>
 void addObstacleHessians(const Params<Scalar, Model>& p, const PlannerWorkspace<Scalar, Model>& ws,
                          bool with_object, JointMatrix<Scalar, Model>& H) {
-#if !defined(COOP_PLANNER_COMPACT)
-  PoiHessianMoments<Scalar> moments;
-  allObstacleHessianMoments(p, ws, moments);
-#endif
+  const ObstacleHessianMomentsByPoi<Scalar, Model> moments(p, ws);
   for (int n = kGroupFirstPoi; n <= kPoiCount; ++n) {
     const int j = n < kPoiCount ? n : 0;  // the object POI (index 0) last
     if (j == 0 && !with_object) break;
-    const auto k = static_cast<std::size_t>(j);
     const Vec3<Scalar> x = poiAt(ws, j);
-    const int last = poiLastJoint<Model>(kAllPois[k]);
-#if !defined(COOP_PLANNER_COMPACT)
-    if (!moments.in_reach[k] && !ws.fixed_work) continue;
-    addObstacleHessian(p, ws, j, x, last, moments.M[k], moments.D[k], H);
-#else
+    const int last = poiLastJoint<Model>(kAllPois[static_cast<std::size_t>(j)]);
     Mat3<Scalar> M;
     Vec3<Scalar> D;
-    if (!obstacleHessianMoments(p, ws, x, M, D) && !ws.fixed_work) continue;
+    if (!moments.of(j, x, M, D) && !ws.fixed_work) continue;
     addObstacleHessian(p, ws, j, x, last, M, D, H);
-#endif
   }
 }
 
@@ -296,25 +325,16 @@ COOP_PLANNER_NOINLINE Scalar groupCurvature(const Params<Scalar, Model>& p,
   DirectionalMotion<Scalar, Model> m;
   directionalMotion(ws.kin, dq, m);
   Scalar c = jointCurvature(p, ws, q, dq);
-#if !defined(COOP_PLANNER_COMPACT)
-  PoiHessianMoments<Scalar> moments;
-  allObstacleHessianMoments(p, ws, moments);
-#endif
+  const ObstacleHessianMomentsByPoi<Scalar, Model> moments(p, ws);
   for (int j = kGroupFirstPoi; j < kPoiCount; ++j) {
-    const auto k = static_cast<std::size_t>(j);
-    const int last = poiLastJoint<Model>(kAllPois[k]);
+    const int last = poiLastJoint<Model>(kAllPois[static_cast<std::size_t>(j)]);
     const Vec3<Scalar> x = poiAt(ws, j);
     // Out of every obstacle's reach the term is an exact zero (as in
     // addObstacleHessians).
-#if !defined(COOP_PLANNER_COMPACT)
-    if (!moments.in_reach[k] && !ws.fixed_work) continue;
-    c += obstacleCurvature(p, x, last, moments.M[k], moments.D[k], m);
-#else
     Mat3<Scalar> M;
     Vec3<Scalar> D;
-    if (!obstacleHessianMoments(p, ws, x, M, D) && !ws.fixed_work) continue;
+    if (!moments.of(j, x, M, D) && !ws.fixed_work) continue;
     c += obstacleCurvature(p, x, last, M, D, m);
-#endif
   }
   const PointMotion<Scalar> object = pointMotion(m, Model::kDof, ws.b_T_obj.p);
   const Vec3<Scalar> alpha = m.alpha[static_cast<std::size_t>(Model::kDof - 1)];
