@@ -286,6 +286,9 @@ struct Landing {
   int compared = 0;
   int within = 0;
   int early_within = 0;
+  /// The early exit's largest distance from the default's result, over the
+  /// results where the default lands [rad].
+  double early_largest_gap = 0.0;
   int within_at_cap[kSweptCapCount] = {};  ///< the default with kSweptCaps[i] iterations
 };
 
@@ -315,7 +318,10 @@ void tallyLanding(const char* name, int n, int r, const Params<double>& euler, S
         solve(capped, c) == Status::kOk && maxAbs(joints(c), joints(e)) < tools::kLanded;
     tally.within_at_cap[i] += landed ? 1 : 0;
   }
-  if (d < tools::kLanded) return;
+  if (d < tools::kLanded) {
+    tally.early_largest_gap = std::max(tally.early_largest_gap, maxAbs(joints(x), joints(f)));
+    return;
+  }
   std::printf("  %s, scenario %d robot %d: %.3g rad off (fast: |qdot| %.2g, %d iterations)\n", name,
               n, r + 1, d, f.convergence.last_qdot, f.convergence.steps);
   printFlowSpeeds(euler, [&](const Params<double>& p) {
@@ -362,10 +368,14 @@ void basinTable(const char* title, const std::vector<Scenario>& scenarios) {
     }
     ++n;
   }
-  std::printf("LocalOptim: %d of %d within 1e-8 rad (early exit within 1e-6: %d)\n", local.within,
-              local.compared, local.early_within);
-  std::printf("GroupOptim: %d of %d within 1e-8 rad (early exit within 1e-6: %d)\n", group.within,
-              group.compared, group.early_within);
+  const auto landing_row = [](const char* name, const Landing& tally) {
+    std::printf(
+        "%s: %d of %d within 1e-8 rad (early exit within 1e-6: %d; at most %.1e rad from the "
+        "default's result where that lands)\n",
+        name, tally.within, tally.compared, tally.early_within, tally.early_largest_gap);
+  };
+  landing_row("LocalOptim", local);
+  landing_row("GroupOptim", group);
   std::printf("Within 1e-8 rad with a smaller iteration cap (fast_iterations; default %d):\n",
               bench::fastParams().fast_iterations);
   std::printf("%-10s", "cap");

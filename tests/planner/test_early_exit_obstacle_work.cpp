@@ -3,8 +3,8 @@
 // (PlannerWorkspace::fixed_work). These tests hold it to "the same numbers":
 // every obstacle term bit for bit against the fixed-work evaluation, with
 // obstacles in reach, in the band, out of reach and none at all; and the
-// early exit's LocalOptim result is bit for bit one of the fixed-work path's
-// iterates.
+// early exit's LocalOptim follows the fixed-work path's iterates bit for
+// bit up to its last step.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -124,9 +124,10 @@ TEST(EarlyExitObstacleWork, EveryObstacleTermIsBitIdenticalToTheFixedWork) {
   EXPECT_LT(skipped_pois, 4 * 60 - 40);
 }
 
-TEST(EarlyExitObstacleWork, LocalOptimStopsOnAFixedWorkIterate) {
+TEST(EarlyExitObstacleWork, LocalOptimFollowsTheFixedWorkPath) {
   test::PaperScenario<> s;
   std::mt19937 rng(43);
+  int chord_exits = 0;
   for (int n = 0; n < 12; ++n) {
     const int r = n % 2;
     const RobotSetup<double>& robot = s.robots[std::size_t(r)];
@@ -134,20 +135,38 @@ TEST(EarlyExitObstacleWork, LocalOptimStopsOnAFixedWorkIterate) {
     const ObstacleSet<double> obstacles = obstaclesAround(s, r, q_now, n % 4, rng);
     PlannerWorkspace<double> ws;
     LocalResult<double> early;
-    ASSERT_EQ(localOptim(robot, fastParams(true), ws, q_now, s.w_T_obj, obstacles, early),
-              Status::kOk);
-    // The early exit's q is the fixed-work path's after some number of
-    // iterations, bit for bit.
-    int same_at = 0;
-    for (int k = 1; k <= kMaxFastIterations && same_at == 0; ++k) {
+    const Params<double> early_params = fastParams(true);
+    ASSERT_EQ(localOptim(robot, early_params, ws, q_now, s.w_T_obj, obstacles, early), Status::kOk);
+    // Capped at k iterations, the early exit is the fixed-work path's k-th
+    // iterate bit for bit, up to the cap at which it returns its own end.
+    // That end is the path's iterate bit for bit, or (the chord exit: its
+    // last step solved with the previous iteration's H) within
+    // early_exit_qdot [rad] of it.
+    int ends_at = 0;
+    for (int k = 1; k <= kMaxFastIterations && ends_at == 0; ++k) {
       Params<double> p = fastParams(false);
       p.fast_iterations = k;
       LocalResult<double> fixed;
       ASSERT_EQ(localOptim(robot, p, ws, q_now, s.w_T_obj, obstacles, fixed), Status::kOk);
-      if ((fixed.q_d0.array() == early.q_d0.array()).all()) same_at = k;
+      Params<double> e = early_params;
+      e.fast_iterations = k;
+      LocalResult<double> capped;
+      ASSERT_EQ(localOptim(robot, e, ws, q_now, s.w_T_obj, obstacles, capped), Status::kOk);
+      if ((capped.q_d0.array() == early.q_d0.array()).all()) {
+        ends_at = k;
+        const bool same = (fixed.q_d0.array() == early.q_d0.array()).all();
+        chord_exits += same ? 0 : 1;
+        EXPECT_LT((fixed.q_d0 - early.q_d0).cwiseAbs().maxCoeff(), early_params.early_exit_qdot)
+            << "case " << n << ", iteration " << k;
+      } else {
+        EXPECT_TRUE((capped.q_d0.array() == fixed.q_d0.array()).all())
+            << "case " << n << ": the early exit left the fixed-work path at iteration " << k;
+      }
     }
-    EXPECT_GT(same_at, 0) << "case " << n << ": the early exit left the fixed-work path";
+    EXPECT_GT(ends_at, 0) << "case " << n << ": the early exit ran past the cap";
   }
+  // The chord exit ends some of the cases.
+  EXPECT_GT(chord_exits, 0);
 }
 
 }  // namespace

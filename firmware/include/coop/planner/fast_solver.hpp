@@ -38,13 +38,15 @@
 //    Measured: on paper_obstacles 10 iterations instead of 14; on 3,000
 //    random robots the same number land where the Euler flow settles, and
 //    more with fewer iterations (CONVERGENCE.md (n)).
-//    The longest trials are evaluated first (a Newton step's full one, a
-//    Gauss-Newton step's half and full ones): where P at each is what P's
-//    quadratic model predicts (kFastModelAgreement) and falls from one to
-//    the next, the full trial is taken and the early exit evaluates no
-//    other. Measured: on 3,200 random robots the same ones land, at every
-//    iteration cap, and the early exit costs 13 % fewer instructions
-//    (CONVERGENCE.md (p)).
+//    The longest trials are evaluated first (the full and the half one):
+//    where P at the full one (a Newton step's) or at both (a Gauss-Newton
+//    step's) is what P's quadratic model predicts (kFastModelAgreement) and
+//    falls from one to the next, or where P at the half one is what the
+//    model predicts and falls from there to the full one enough, the full
+//    trial is taken and the early exit evaluates no other. Measured: on
+//    3,200 random robots the same ones land, at every iteration cap, and the
+//    early exit costs 13 % fewer instructions (CONVERGENCE.md (p)); the half
+//    trial's part another 5 % (CONVERGENCE.md (s)).
 // Measured on 200 random robots (test_newton_accuracy, CONVERGENCE.md): all
 // land on the point where a long Euler run settles, to 1e-8 rad; on 3,000
 // more, 2,991 of 2,997 (the others start where the flow passes close to a
@@ -59,7 +61,8 @@
 // > 0 stops it (then at the first iterate whose residual |b| or |F| is below it
 // and where P curves upwards: H positive definite, or, along GroupOptim's
 // constraint, a positive curvature; LocalOptim also after a full Newton step
-// on a positive definite H shorter than kFastExitStepRatio times it; and the
+// on a positive definite H shorter than kFastExitStepRatio times it, or a
+// chord step with the previous iteration's H (chord_exit.hpp); and the
 // obstacle terms skip the empty slots and the POIs no obstacle reaches, which
 // changes no iterate: PlannerWorkspace::fixed_work).
 // Results: convergence.steps = iterations whose starting residual was above
@@ -67,6 +70,7 @@
 // result) or |qdot| of the coordinated step (GroupOptim). The integrated costs
 // (PlanCosts) are those of a zero-length horizon: zero.
 
+#include "coop/planner/chord_exit.hpp"
 #include "coop/planner/gain_matrices.hpp"
 #include "coop/planner/modified_newton.hpp"
 #include "coop/planner/planner_step.hpp"
@@ -365,11 +369,20 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   int it = 0;
   // kSkipUnusedLocalWork, where the work need not be fixed.
   const bool skip_unused = kSkipUnusedLocalWork && !ws.fixed_work;
+  const Scalar exit_step = kFastExitStepRatio<Scalar> * params.early_exit_qdot;
+  ChordExit<Scalar, kDof> chord_exit;
   for (; it < params.fast_iterations; ++it) {
     (void)localSystem(robot, pe, ws, q, b_T_goal, result.convergence.switches, !skip_unused);
     const Joints b0 = ws.b;
     const Scalar residual = b0.norm();
     result.convergence.steps += residual > fastTolerance<Scalar>() ? 1 : 0;
+    Joints chord;
+    if (chord_exit.ends(b0, exit_step, params.early_exit_qdot, chord)) {
+      const Joints free = q + chord;
+      q = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+      result.clamped = result.clamped || (q - free).cwiseAbs().maxCoeff() > Scalar(0);
+      break;
+    }
 
     // -db/dq exactly (the Hessian of P, potential_hessian.hpp), and the
     // Newton step on it, modified where H is not positive definite
@@ -380,7 +393,7 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     MatJ H;
     localHessian(pe, ws, q, H);
     bool modified = false;
-    const Joints d_newton = modifiedNewtonSolve<Scalar, kDof>(H, b0, modified);
+    const Joints d_newton = chord_exit.newtonStep(H, b0, modified);
     // The early exit stops only at a minimum of P: at a saddle or a maximum
     // (H not positive definite) b is as small, but the Euler flow leaves it.
     if (params.early_exit_qdot > Scalar(0) && residual < params.early_exit_qdot && !modified) {
@@ -437,44 +450,56 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
       clamped = (trial - free).cwiseAbs().maxCoeff() > Scalar(0);
       return potential(robot, pe, ws, trial, b_T_goal, 0, true);
     };
-    // The longest trials first, before the walk: the full one of a Newton
-    // step on a positive definite H, the half and the full one of a
-    // Gauss-Newton step (whose flow trials bend away from the tangent);
-    // none of a modified Newton step. Where P at each is what P's quadratic
-    // model predicts (within kFastModelAgreement of the predicted decrease)
-    // and falls from one to the next, P falls along the way as the model
-    // does: the full trial is taken whatever the shorter ones show, and the
-    // early exit leaves them out. With the full trial alone, a Gauss-Newton
-    // step took one random robot of 999 into another basin: P rose between
-    // its half and full trials, both of which the model predicted
-    // (CONVERGENCE.md (p)). The fixed work evaluates four trials either way.
-    static_assert(kFastTrials == 4, "the evaluation order below wraps k with & 3");
-    const int first_known = newton ? (modified ? kFastTrials : kFastTrials - 1) : kFastTrials - 2;
+    // The longest trials first, before the walk: the full and the half one
+    // of a Newton step on a positive definite H (in that order) and of a
+    // Gauss-Newton step (whose flow trials bend away from the tangent; half
+    // first); none of a modified Newton step. The full trial is taken
+    // whatever the shorter ones show (and the early exit leaves them out)
+    // where P is what P's quadratic model predicts (within
+    // kFastModelAgreement of the predicted decrease) at a Newton step's full
+    // trial, or at the half trial of either step where P then falls from the
+    // half to the full one enough (Armijo): the shorter trials the walk would
+    // add lie before the half, where the model vouches for P already. With
+    // the full trial alone, a Gauss-Newton step took one random robot of 999
+    // into another basin: P rose between its half and full trials, both of
+    // which the model predicted (CONVERGENCE.md (p)). The fixed work
+    // evaluates four trials either way.
+    static_assert(kFastTrials == 4, "the evaluation orders below list four trials");
+    constexpr int kFull = kFastTrials - 1;
+    constexpr int kHalf = kFastTrials - 2;
+    static constexpr signed char kOrder[3][kFastTrials] = {
+        {kFull, kHalf, 0, 1}, {kHalf, kFull, 0, 1}, {0, 1, kHalf, kFull}};
+    const signed char* const order = kOrder[newton ? (modified ? 2 : 0) : 1];
+    const int known = newton && modified ? 0 : 2;
     const bool polishable = newton && !modified && !resolved;
     Joints trials[kFastTrials];
     Scalar trial_P[kFastTrials];
     bool trial_clamped[kFastTrials];
-    bool agrees = first_known < kFastTrials;
+    bool modelled[kFastTrials] = {false, false, false, false};
+    bool agrees = false;
     bool polished = false;
     Scalar before = P;
     for (int n = 0; n < kFastTrials; ++n) {
-      // The known trials first, then the rest in order.
-      const int k = (n + first_known) & (kFastTrials - 1);
+      const int k = order[n];
       const Scalar Pt = evaluate_trial(k, trials[k], trial_clamped[k]);
       trial_P[k] = Pt;
-      if (k >= first_known) {
+      if (n < known) {
         const Joints move = trials[k] - q;
         // P's model: P - b^T d + 1/2 d^T H d (localHessian fills both triangles).
         const Scalar predicted = b0.dot(move) - Scalar(0.5) * move.dot(H * move);
         // (Comparisons with a NaN are false: a non-finite trial never agrees.)
-        agrees = agrees && predicted > Scalar(100) * slack &&
-                 std::abs(P - Pt - predicted) <= kFastModelAgreement<Scalar> * predicted &&
-                 (k == first_known || Pt <= trial_P[k - 1] + slack);
-        if (skip_unused && agrees && k + 1 == kFastTrials) break;
+        modelled[k] = predicted > Scalar(100) * slack &&
+                      std::abs(P - Pt - predicted) <= kFastModelAgreement<Scalar> * predicted;
+        // A Newton step's full trial decides alone where the model predicts
+        // it; else the half and the full one decide together.
+        agrees = agrees || (newton && modelled[kFull]) ||
+                 (n + 1 == known && modelled[kHalf] && trial_P[kFull] <= trial_P[kHalf] + slack &&
+                  trial_P[kFull] <= P - Scalar(1e-4) * b0.dot(trials[kFull] - q) + slack);
+        if (skip_unused && agrees) break;
         // A polishable step's full trial is what the selection takes (the
         // polish) wherever it is finite, whatever the shorter ones show.
-        polished = skip_unused && polishable && k + 1 == kFastTrials && std::isfinite(Pt) &&
-                   trials[k].allFinite();
+        polished =
+            skip_unused && polishable && k == kFull && std::isfinite(Pt) && trials[k].allFinite();
         if (polished) break;
       } else if (skip_unused && !polishable) {
         // Once P has risen no later trial can be taken.
@@ -516,8 +541,10 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     // kFastExitStepRatio * early_exit_qdot is the last: Newton's
     // quadratic convergence puts its end as close to the minimum as the
     // residual test would, one iteration (a system and a Hessian) sooner.
-    const bool settles = skip_unused && took_full && newton && !modified &&
-                         longest < kFastExitStepRatio<Scalar> * params.early_exit_qdot;
+    const bool settles = skip_unused && took_full && newton && !modified && longest < exit_step;
+    chord_exit.keep(
+        skip_unused && params.early_exit_qdot > Scalar(0) && took_full && newton && !modified,
+        longest, exit_step);
     use_newton = found;
     P = next_P;
     q = next;

@@ -17,6 +17,74 @@
 
 namespace coop::detail {
 
+/// The modified factorisation L |D| L^T of a symmetric H (only its lower
+/// triangle is read) and solves with it; kept where a later right-hand side
+/// is solved with the same H (the fast LocalOptim's chord exit).
+template <typename Scalar, int N>
+class ModifiedLdl {
+ public:
+  using Matrix = Eigen::Matrix<Scalar, N, N>;
+  using Vector = Eigen::Matrix<Scalar, N, 1>;
+
+  /// Factors H; returns whether some pivot was changed (H not safely
+  /// positive definite).
+  [[gnu::always_inline]] bool factor(const Matrix& H) {
+    // L unit lower triangular, d the kept pivots, and C(i, k) = L(i, k) d(k):
+    // the numerator L(i, k) is divided from, kept, so that each update term
+    // is one product instead of two.
+    Matrix C;
+    const Scalar delta = Scalar(1e-6) * std::max(H.diagonal().cwiseAbs().maxCoeff(),
+                                                 std::numeric_limits<Scalar>::min());
+    bool modified = false;
+    COOP_UNROLL
+    for (int j = 0; j < N; ++j) {
+      Scalar dj = H(j, j);
+      COOP_UNROLL
+      for (int k = 0; k < j; ++k) dj -= L_(j, k) * C(j, k);
+      const Scalar kept = std::max(std::abs(dj), delta);
+      modified = modified || !(dj >= delta);
+      d_(j) = kept;
+      COOP_UNROLL
+      for (int i = j + 1; i < N; ++i) {
+        Scalar s = H(i, j);
+        COOP_UNROLL
+        for (int k = 0; k < j; ++k) s -= L_(i, k) * C(j, k);
+        C(i, j) = s;
+        L_(i, j) = s / kept;
+      }
+    }
+    return modified;
+  }
+
+  /// The factorisation of the identity.
+  void setIdentity() {
+    L_.setIdentity();
+    d_.setOnes();
+  }
+
+  /// x = (L |D| L^T)^-1 b.
+  [[gnu::always_inline]] Vector solve(const Vector& b) const {
+    Vector x = b;
+    COOP_UNROLL
+    for (int i = 0; i < N; ++i) {
+      COOP_UNROLL
+      for (int k = 0; k < i; ++k) x(i) -= L_(i, k) * x(k);
+    }
+    COOP_UNROLL
+    for (int i = 0; i < N; ++i) x(i) /= d_(i);
+    COOP_UNROLL
+    for (int i = N - 1; i >= 0; --i) {
+      COOP_UNROLL
+      for (int k = i + 1; k < N; ++k) x(i) -= L_(k, i) * x(k);
+    }
+    return x;
+  }
+
+ private:
+  Matrix L_;  ///< strictly lower part used (the unit diagonal is implied)
+  Vector d_;
+};
+
 /// Solves (L |D| L^T) x = b for the modified factorisation of the symmetric H
 /// (only its lower triangle is read). `modified` tells whether some pivot
 /// was changed (H not safely positive definite).
@@ -24,46 +92,9 @@ template <typename Scalar, int N>
 Eigen::Matrix<Scalar, N, 1> modifiedNewtonSolve(const Eigen::Matrix<Scalar, N, N>& H,
                                                 const Eigen::Matrix<Scalar, N, 1>& b,
                                                 bool& modified) {
-  // L unit lower triangular, d the kept pivots, and C(i, k) = L(i, k) d(k):
-  // the numerator L(i, k) is divided from, kept, so that each update term is
-  // one product instead of two.
-  Eigen::Matrix<Scalar, N, N> L = Eigen::Matrix<Scalar, N, N>::Identity();
-  Eigen::Matrix<Scalar, N, N> C;
-  Eigen::Matrix<Scalar, N, 1> d;
-  const Scalar delta = Scalar(1e-6) * std::max(H.diagonal().cwiseAbs().maxCoeff(),
-                                               std::numeric_limits<Scalar>::min());
-  modified = false;
-  COOP_UNROLL
-  for (int j = 0; j < N; ++j) {
-    Scalar dj = H(j, j);
-    COOP_UNROLL
-    for (int k = 0; k < j; ++k) dj -= L(j, k) * C(j, k);
-    const Scalar kept = std::max(std::abs(dj), delta);
-    modified = modified || !(dj >= delta);
-    d(j) = kept;
-    COOP_UNROLL
-    for (int i = j + 1; i < N; ++i) {
-      Scalar s = H(i, j);
-      COOP_UNROLL
-      for (int k = 0; k < j; ++k) s -= L(i, k) * C(j, k);
-      C(i, j) = s;
-      L(i, j) = s / kept;
-    }
-  }
-  Eigen::Matrix<Scalar, N, 1> x = b;
-  COOP_UNROLL
-  for (int i = 0; i < N; ++i) {
-    COOP_UNROLL
-    for (int k = 0; k < i; ++k) x(i) -= L(i, k) * x(k);
-  }
-  COOP_UNROLL
-  for (int i = 0; i < N; ++i) x(i) /= d(i);
-  COOP_UNROLL
-  for (int i = N - 1; i >= 0; --i) {
-    COOP_UNROLL
-    for (int k = i + 1; k < N; ++k) x(i) -= L(k, i) * x(k);
-  }
-  return x;
+  ModifiedLdl<Scalar, N> ldl;
+  modified = ldl.factor(H);
+  return ldl.solve(b);
 }
 
 }  // namespace coop::detail
