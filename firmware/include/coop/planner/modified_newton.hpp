@@ -15,6 +15,15 @@
 #include "coop/kinematics/types.hpp"
 #include "coop/planner/cholesky.hpp"  // COOP_UNROLL
 
+// The factorisation's code: one copy in modifiedNewtonSolve in the
+// flash-constrained builds; out of line on the host, where inlined into the
+// fast LocalOptim's loop its registers spilled (0.6 % more instructions).
+#if defined(COOP_PLANNER_COMPACT)
+#define COOP_LDL_FACTOR [[gnu::always_inline]]
+#else
+#define COOP_LDL_FACTOR [[gnu::noinline]]
+#endif
+
 namespace coop::detail {
 
 /// The modified factorisation L |D| L^T of a symmetric H (only its lower
@@ -28,7 +37,7 @@ class ModifiedLdl {
 
   /// Factors H; returns whether some pivot was changed (H not safely
   /// positive definite).
-  [[gnu::always_inline]] bool factor(const Matrix& H) {
+  COOP_LDL_FACTOR bool factor(const Matrix& H) {
     // L unit lower triangular, d the kept pivots, and C(i, k) = L(i, k) d(k):
     // the numerator L(i, k) is divided from, kept, so that each update term
     // is one product instead of two.
