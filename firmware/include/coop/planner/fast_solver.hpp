@@ -39,14 +39,14 @@
 //    random robots the same number land where the Euler flow settles, and
 //    more with fewer iterations (CONVERGENCE.md (n)).
 //    The longest trials are evaluated first (the full and the half one):
-//    where P at the full one (a Newton step's) or at both (a Gauss-Newton
-//    step's) is what P's quadratic model predicts (kFastModelAgreement) and
-//    falls from one to the next, or where P at the half one is what the
-//    model predicts and falls from there to the full one enough, the full
-//    trial is taken and the early exit evaluates no other. Measured: on
+//    where P at a Newton step's full one is what P's quadratic model
+//    predicts (kFastModelAgreement), or P at the half one of either step is
+//    and P falls from there to the full one enough (Armijo), the full trial
+//    is taken and the early exit evaluates no other. Measured: on
 //    3,200 random robots the same ones land, at every iteration cap, and the
-//    early exit costs 13 % fewer instructions (CONVERGENCE.md (p)); the half
-//    trial's part another 5 % (CONVERGENCE.md (s)).
+//    early exit costs 13 % fewer instructions (CONVERGENCE.md (p)); with the
+//    half trial's part and the chord exit, 8 % fewer again (CONVERGENCE.md
+//    (s)).
 // Measured on 200 random robots (test_newton_accuracy, CONVERGENCE.md): all
 // land on the point where a long Euler run settles, to 1e-8 rad; on 3,000
 // more, 2,991 of 2,997 (the others start where the flow passes close to a
