@@ -76,8 +76,10 @@ struct Params {
   /// |qdot| < this [rad/s]. Fast solver: stop at the first iterate whose
   /// residual is below this and that is a minimum (not a saddle or maximum);
   /// LocalOptim also after a full Newton step at a minimum that is shorter
-  /// than 100 times this [rad] (kFastExitStepRatio; not in the Cortex-M
-  /// images, which leave out no work).
+  /// than 100 times this [rad] (kFastExitStepRatio), or after a step solved
+  /// with the previous iteration's Hessian whose estimated error is below
+  /// this [rad] (chord_exit.hpp); neither in the Cortex-M images, which
+  /// leave out no work.
   /// With it on, a call's cost depends on its input anyway, so the obstacle
   /// terms also skip the empty slots and the POIs no obstacle reaches (the
   /// same iterates; PlannerWorkspace::fixed_work).
