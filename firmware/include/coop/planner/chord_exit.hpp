@@ -30,9 +30,13 @@ class ChordExit {
   using Vector = Eigen::Matrix<Scalar, N, 1>;
 
 #if !defined(COOP_PLANNER_COMPACT)
-  // The identity's factorisation until the first newtonStep: read only once
-  // ready_, but GCC cannot tell.
-  ChordExit() { ldl_.setIdentity(); }
+  /// exit_step: the longest chord step that may end the call [rad];
+  /// tolerance: the largest estimated error it may end with [rad]. The
+  /// factorisation is the identity's until the first newtonStep: read only
+  /// once ready_, but GCC cannot tell.
+  ChordExit(Scalar exit_step, Scalar tolerance) : exit_step_(exit_step), tolerance_(tolerance) {
+    ldl_.setIdentity();
+  }
 
   /// This iteration's (modified) Newton step H^-1 b (modifiedNewtonSolve),
   /// whose factorisation is kept for the next iteration's chord step.
@@ -43,35 +47,38 @@ class ChordExit {
 
   /// After the iteration: whether the next may solve with that
   /// factorisation, where this one took a full Newton step on a positive
-  /// definite H (`eligible`) of at most kFastChordReach times exit_step
+  /// definite H (`eligible`) of at most kFastChordReach times the exit step
   /// (`length`).
-  void keep(bool eligible, Scalar length, Scalar exit_step) {
-    ready_ = eligible && length < kFastChordReach<Scalar> * exit_step;
+  void keep(bool eligible, Scalar length) {
+    ready_ = eligible && length < kFastChordReach<Scalar> * exit_step_;
     previous_ = length;
   }
 
   /// At the start of an iteration, before newtonStep: whether the chord
-  /// step for the residual b (then in `step`) ends the call: shorter than exit_step, with an
-  /// estimated error below `tolerance` [rad].
-  bool ends(const Vector& b, Scalar exit_step, Scalar tolerance, Vector& step) const {
+  /// step for the residual b (then in `step`) ends the call: shorter than
+  /// the exit step, with an estimated error below the tolerance.
+  bool ends(const Vector& b, Vector& step) const {
     if (!ready_) return false;
     step = ldl_.solve(b);
     const Scalar length = step.cwiseAbs().maxCoeff();
-    return step.allFinite() && length < exit_step &&
-           Scalar(2) * length * length < tolerance * previous_;
+    return step.allFinite() && length < exit_step_ &&
+           Scalar(2) * length * length < tolerance_ * previous_;
   }
 
  private:
   ModifiedLdl<Scalar, N> ldl_;
+  Scalar exit_step_;
+  Scalar tolerance_;
   Scalar previous_ = Scalar(0);
   bool ready_ = false;
 #else
   // The Cortex-M images run the fixed work: no chord exit, and no stack for it.
+  ChordExit(Scalar, Scalar) {}
   Vector newtonStep(const Eigen::Matrix<Scalar, N, N>& H, const Vector& b, bool& modified) {
     return modifiedNewtonSolve<Scalar, N>(H, b, modified);
   }
-  void keep(bool, Scalar, Scalar) {}
-  bool ends(const Vector&, Scalar, Scalar, Vector&) const { return false; }
+  void keep(bool, Scalar) {}
+  bool ends(const Vector&, Vector&) const { return false; }
 #endif
 };
 

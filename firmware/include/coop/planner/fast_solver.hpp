@@ -346,6 +346,14 @@ Scalar potential(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p
   return P;
 }
 
+/// q: `free` clamped to the position limits; returns whether that moved it.
+template <typename Scalar, typename Model>
+inline bool clampToLimits(const PlannerWorkspace<Scalar, Model>& ws,
+                          const JointVector<Scalar, Model>& free, JointVector<Scalar, Model>& q) {
+  q = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
+  return (q - free).cwiseAbs().maxCoeff() > Scalar(0);
+}
+
 /// The fast LocalOptim (see the header comment). Inputs validated by the caller.
 template <typename Scalar, typename Model>
 Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& params,
@@ -370,17 +378,16 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
   // kSkipUnusedLocalWork, where the work need not be fixed.
   const bool skip_unused = kSkipUnusedLocalWork && !ws.fixed_work;
   const Scalar exit_step = kFastExitStepRatio<Scalar> * params.early_exit_qdot;
-  ChordExit<Scalar, kDof> chord_exit;
+  ChordExit<Scalar, kDof> chord_exit(exit_step, params.early_exit_qdot);
   for (; it < params.fast_iterations; ++it) {
     (void)localSystem(robot, pe, ws, q, b_T_goal, result.convergence.switches, !skip_unused);
     const Joints b0 = ws.b;
     const Scalar residual = b0.norm();
     result.convergence.steps += residual > fastTolerance<Scalar>() ? 1 : 0;
     Joints chord;
-    if (chord_exit.ends(b0, exit_step, params.early_exit_qdot, chord)) {
+    if (chord_exit.ends(b0, chord)) {
       const Joints free = q + chord;
-      q = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
-      result.clamped = result.clamped || (q - free).cwiseAbs().maxCoeff() > Scalar(0);
+      result.clamped = clampToLimits(ws, free, q) || result.clamped;
       break;
     }
 
@@ -446,8 +453,7 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
         keepEvaluated(flow);
       }
       const Joints free = q + move;
-      trial = free.cwiseMax(ws.q_lo).cwiseMin(ws.q_hi);
-      clamped = (trial - free).cwiseAbs().maxCoeff() > Scalar(0);
+      clamped = clampToLimits(ws, free, trial);
       return potential(robot, pe, ws, trial, b_T_goal, 0, true);
     };
     // The longest trials first, before the walk: the full and the half one
@@ -541,10 +547,9 @@ Status fastLocalOptim(const RobotSetup<Scalar>& robot, const Params<Scalar, Mode
     // kFastExitStepRatio * early_exit_qdot is the last: Newton's
     // quadratic convergence puts its end as close to the minimum as the
     // residual test would, one iteration (a system and a Hessian) sooner.
-    const bool settles = skip_unused && took_full && newton && !modified && longest < exit_step;
-    chord_exit.keep(
-        skip_unused && params.early_exit_qdot > Scalar(0) && took_full && newton && !modified,
-        longest, exit_step);
+    const bool full_newton = skip_unused && took_full && newton && !modified;
+    const bool settles = full_newton && longest < exit_step;
+    chord_exit.keep(full_newton && params.early_exit_qdot > Scalar(0), longest);
     use_newton = found;
     P = next_P;
     q = next;
