@@ -70,6 +70,10 @@
 // result) or |qdot| of the coordinated step (GroupOptim). The integrated costs
 // (PlanCosts) are those of a zero-length horizon: zero.
 
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
 #include "coop/planner/chord_exit.hpp"
 #include "coop/planner/gain_matrices.hpp"
 #include "coop/planner/modified_newton.hpp"
@@ -217,48 +221,85 @@ GainShape gainWeightedShape(const Params<Scalar, Model>& pe, const GainShape& sh
 }
 
 /// Integral of s * r over the radii above r for the smooth weight s (see the
-/// header comment), elementwise and branch-free.
+/// header comment), elementwise and branch-free. One pass per element: as
+/// Eigen expressions with each term evaluated, every term was its own loop
+/// over a stack array, twice the arithmetic's instructions on the Cortex-M.
+/// Forced inline: out of line, the host's loop was not vectorised (10 % of
+/// the fixed LocalOptim).
 template <typename Scalar, typename Derived>
-auto smoothObstaclePotential(const Eigen::ArrayBase<Derived>& r, Scalar r_obs, Scalar band) {
-  const auto u = ((r_obs - r) / band).max(Scalar(0)).min(Scalar(1)).eval();
-  const auto u2 = (u * u).eval();
-  const auto H1 = (u2 * u - Scalar(0.5) * u2 * u2).eval();                      // int_0^u h
-  const auto H2 = (Scalar(0.75) * u2 * u2 - Scalar(0.4) * u2 * u2 * u).eval();  // int_0^u u h
+[[gnu::always_inline]] inline typename Derived::PlainObject smoothObstaclePotential(
+    const Eigen::ArrayBase<Derived>& r, Scalar r_obs, Scalar band) {
   const Scalar inner = r_obs - band;  // below it the weight is 1: Phi grows as -r^2 / 2
-  const auto rin = r.min(inner).eval();
-  return (band * (r_obs * H1 - band * H2) + Scalar(0.5) * (inner * inner - rin * rin)).eval();
+  typename Derived::PlainObject phi;
+  for (Eigen::Index i = 0; i < r.size(); ++i) {
+    const Scalar ri = r.derived().coeff(i);
+    const Scalar u = std::min(std::max((r_obs - ri) / band, Scalar(0)), Scalar(1));
+    const Scalar u2 = u * u;
+    const Scalar H1 = u2 * u - Scalar(0.5) * u2 * u2;                      // int_0^u h
+    const Scalar H2 = Scalar(0.75) * u2 * u2 - Scalar(0.4) * u2 * u2 * u;  // int_0^u u h
+    const Scalar rin = std::min(ri, inner);
+    phi(i) = band * (r_obs * H1 - band * H2) + Scalar(0.5) * (inner * inner - rin * rin);
+  }
+  return phi;
 }
 
 /// Potential of one joint-limit side at depth u = (edge distance) / margin,
 /// per unit K_lim W_lim margin^2: int_0^u x h(x) dx, continued as x for x > 1.
+/// One pass per element, as smoothObstaclePotential.
 template <typename Derived>
-auto limitPotential(const Eigen::ArrayBase<Derived>& u) {
+typename Derived::PlainObject limitPotential(const Eigen::ArrayBase<Derived>& u) {
   using Scalar = typename Derived::Scalar;
-  const auto c = u.max(Scalar(0)).min(Scalar(1)).eval();
-  const auto c2 = (c * c).eval();
-  const auto over = u.max(Scalar(1)).eval();
-  return (Scalar(0.75) * c2 * c2 - Scalar(0.4) * c2 * c2 * c +
-          Scalar(0.5) * (over * over - Scalar(1)))
-      .eval();
+  typename Derived::PlainObject phi;
+  for (Eigen::Index i = 0; i < u.size(); ++i) {
+    const Scalar ui = u.derived().coeff(i);
+    const Scalar c = std::min(std::max(ui, Scalar(0)), Scalar(1));
+    const Scalar c2 = c * c;
+    const Scalar over = std::max(ui, Scalar(1));
+    phi(i) = Scalar(0.75) * c2 * c2 - Scalar(0.4) * c2 * c2 * c +
+             Scalar(0.5) * (over * over - Scalar(1));
+  }
+  return phi;
+}
+
+/// Element i of an obstacle direction's component: an Array's, or the
+/// scalar of one obstacle.
+template <typename U>
+auto directionComponent(const U& u, Eigen::Index i) {
+  if constexpr (std::is_arithmetic_v<U>) {
+    return u;
+  } else {
+    return u.coeff(i);
+  }
 }
 
 /// Distance from an obstacle (a point, or a line through it with unit
 /// direction u; u = 0 for a point) of the points at r = point - obstacle,
 /// elementwise: Array is the type of rx, ry, rz; U that of the direction
 /// components (an Array of the same size, or a scalar for one obstacle).
-/// Forced inline: out of line, GCC's call cost 1.5 % of the fixed LocalOptim.
+/// One pass per element (as smoothObstaclePotential). Forced inline: out of
+/// line, GCC's call cost 1.5 % of the fixed LocalOptim.
 template <typename Array, typename R, typename U>
 [[gnu::always_inline]] inline Array distanceFromObstacle(const R& rx_in, const R& ry_in,
                                                          const R& rz_in, const U& ux, const U& uy,
                                                          const U& uz) {
-  const Array rx = rx_in;
-  const Array ry = ry_in;
-  const Array rz = rz_in;
-  const Array along = rx * ux + ry * uy + rz * uz;
-  const Array dx = rx - along * ux;
-  const Array dy = ry - along * uy;
-  const Array dz = rz - along * uz;
-  return (dx * dx + dy * dy + dz * dz).sqrt();
+  using Scalar = typename Array::Scalar;
+  Array squared;
+  for (Eigen::Index i = 0; i < squared.size(); ++i) {
+    const Scalar rx = rx_in.coeff(i);
+    const Scalar ry = ry_in.coeff(i);
+    const Scalar rz = rz_in.coeff(i);
+    const Scalar vx = directionComponent(ux, i);
+    const Scalar vy = directionComponent(uy, i);
+    const Scalar vz = directionComponent(uz, i);
+    const Scalar along = rx * vx + ry * vy + rz * vz;
+    const Scalar dx = rx - along * vx;
+    const Scalar dy = ry - along * vy;
+    const Scalar dz = rz - along * vz;
+    squared(i) = dx * dx + dy * dy + dz * dz;
+  }
+  // Eigen's square root (a vector instruction on the host; std::sqrt in a
+  // loop keeps a call for errno).
+  return squared.sqrt();
 }
 
 /// Sum over the POIs from first_poi on and the obstacle slots of in_use *
