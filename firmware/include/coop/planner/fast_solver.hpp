@@ -221,15 +221,29 @@ GainShape gainWeightedShape(const Params<Scalar, Model>& pe, const GainShape& sh
 }
 
 /// Integral of s * r over the radii above r for the smooth weight s (see the
-/// header comment), elementwise and branch-free. One pass per element: as
-/// Eigen expressions with each term evaluated, every term was its own loop
-/// over a stack array, twice the arithmetic's instructions on the Cortex-M.
-/// Forced inline: out of line, the host's loop was not vectorised (10 % of
-/// the fixed LocalOptim).
+/// header comment), elementwise.
+///
+/// This and the two below have two forms of the same arithmetic (the same
+/// operations in the same order). The host's are Eigen
+/// expressions: vectorised, and branch-free, which keeps the host's cycle
+/// constant. The flash-constrained images' (COOP_PLANNER_COMPACT) make one
+/// pass per element: Eigen's evaluated terms there were each a loop over a
+/// stack array, and cost the M7's cycle 8 % and the M4F's 22 % (measured
+/// 2026-12-25). Written as loops on the host, either GCC branched on the
+/// clamps (the host cycle's spread 0.20 -> 0.70 %) or, with the clamps left to
+/// Eigen, the fixed LocalOptim took 7.4 % more instructions (CONVERGENCE.md
+/// (t)). The images check their results against the host's.
 template <typename Scalar, typename Derived>
-[[gnu::always_inline]] inline typename Derived::PlainObject smoothObstaclePotential(
-    const Eigen::ArrayBase<Derived>& r, Scalar r_obs, Scalar band) {
+auto smoothObstaclePotential(const Eigen::ArrayBase<Derived>& r, Scalar r_obs, Scalar band) {
   const Scalar inner = r_obs - band;  // below it the weight is 1: Phi grows as -r^2 / 2
+#if !defined(COOP_PLANNER_COMPACT)
+  const auto u = ((r_obs - r) / band).max(Scalar(0)).min(Scalar(1)).eval();
+  const auto u2 = (u * u).eval();
+  const auto H1 = (u2 * u - Scalar(0.5) * u2 * u2).eval();                      // int_0^u h
+  const auto H2 = (Scalar(0.75) * u2 * u2 - Scalar(0.4) * u2 * u2 * u).eval();  // int_0^u u h
+  const auto rin = r.min(inner).eval();
+  return (band * (r_obs * H1 - band * H2) + Scalar(0.5) * (inner * inner - rin * rin)).eval();
+#else
   typename Derived::PlainObject phi;
   for (Eigen::Index i = 0; i < r.size(); ++i) {
     const Scalar ri = r.derived().coeff(i);
@@ -241,14 +255,23 @@ template <typename Scalar, typename Derived>
     phi(i) = band * (r_obs * H1 - band * H2) + Scalar(0.5) * (inner * inner - rin * rin);
   }
   return phi;
+#endif
 }
 
 /// Potential of one joint-limit side at depth u = (edge distance) / margin,
 /// per unit K_lim W_lim margin^2: int_0^u x h(x) dx, continued as x for x > 1.
-/// One pass per element, as smoothObstaclePotential.
+/// (Two forms, as smoothObstaclePotential.)
 template <typename Derived>
-typename Derived::PlainObject limitPotential(const Eigen::ArrayBase<Derived>& u) {
+auto limitPotential(const Eigen::ArrayBase<Derived>& u) {
   using Scalar = typename Derived::Scalar;
+#if !defined(COOP_PLANNER_COMPACT)
+  const auto c = u.max(Scalar(0)).min(Scalar(1)).eval();
+  const auto c2 = (c * c).eval();
+  const auto over = u.max(Scalar(1)).eval();
+  return (Scalar(0.75) * c2 * c2 - Scalar(0.4) * c2 * c2 * c +
+          Scalar(0.5) * (over * over - Scalar(1)))
+      .eval();
+#else
   typename Derived::PlainObject phi;
   for (Eigen::Index i = 0; i < u.size(); ++i) {
     const Scalar ui = u.derived().coeff(i);
@@ -259,6 +282,7 @@ typename Derived::PlainObject limitPotential(const Eigen::ArrayBase<Derived>& u)
              Scalar(0.5) * (over * over - Scalar(1));
   }
   return phi;
+#endif
 }
 
 /// Element i of an obstacle direction's component: an Array's, or the
@@ -276,15 +300,25 @@ auto directionComponent(const U& u, Eigen::Index i) {
 /// direction u; u = 0 for a point) of the points at r = point - obstacle,
 /// elementwise: Array is the type of rx, ry, rz; U that of the direction
 /// components (an Array of the same size, or a scalar for one obstacle).
-/// One pass per element (as smoothObstaclePotential). Forced inline: out of
-/// line, GCC's call cost 1.5 % of the fixed LocalOptim.
+/// (Two forms, as smoothObstaclePotential.) Forced inline: out of line,
+/// GCC's call cost 1.5 % of the fixed LocalOptim.
 template <typename Array, typename R, typename U>
 [[gnu::always_inline]] inline Array distanceFromObstacle(const R& rx_in, const R& ry_in,
                                                          const R& rz_in, const U& ux, const U& uy,
                                                          const U& uz) {
+#if !defined(COOP_PLANNER_COMPACT)
+  const Array rx = rx_in;
+  const Array ry = ry_in;
+  const Array rz = rz_in;
+  const Array along = rx * ux + ry * uy + rz * uz;
+  const Array dx = rx - along * ux;
+  const Array dy = ry - along * uy;
+  const Array dz = rz - along * uz;
+  return (dx * dx + dy * dy + dz * dz).sqrt();
+#else
   using Scalar = typename Array::Scalar;
-  Array squared;
-  for (Eigen::Index i = 0; i < squared.size(); ++i) {
+  Array distance;
+  for (Eigen::Index i = 0; i < distance.size(); ++i) {
     const Scalar rx = rx_in.coeff(i);
     const Scalar ry = ry_in.coeff(i);
     const Scalar rz = rz_in.coeff(i);
@@ -295,11 +329,10 @@ template <typename Array, typename R, typename U>
     const Scalar dx = rx - along * vx;
     const Scalar dy = ry - along * vy;
     const Scalar dz = rz - along * vz;
-    squared(i) = dx * dx + dy * dy + dz * dz;
+    distance(i) = std::sqrt(dx * dx + dy * dy + dz * dz);
   }
-  // Eigen's square root (a vector instruction on the host; std::sqrt in a
-  // loop keeps a call for errno).
-  return squared.sqrt();
+  return distance;
+#endif
 }
 
 /// Sum over the POIs from first_poi on and the obstacle slots of in_use *
