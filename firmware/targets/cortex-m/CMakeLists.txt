@@ -117,21 +117,21 @@ set_tests_properties(cortex_m.${cycle_check} PROPERTIES TIMEOUT 300
 coop_add_memory_test(coop_planner_image 16384 65536)
 # Constant time (issue 6 asks it of the M7; the M4F's counts are the
 # README's figures for that target). The ceiling holds the cycle to 2 % above
-# the largest measured cycle of the default planner (2026-12-25 07:06;
-# Panda: M7 3.82 M, M4F 4.59 M instructions; iiwa 14: M7 3.79 M, M4F
-# 4.54 M): GCC's inlining across the
+# the largest measured cycle of the default planner (2026-12-25 07:22;
+# Panda: M7 3.70 M, M4F 4.47 M instructions; iiwa 14: M7 3.66 M, M4F
+# 4.42 M): GCC's inlining across the
 # image is fragile, and an unrelated header change once added 9 % to the M7
 # cycle unnoticed. Lower it with the README when the cycle gets cheaper.
 if(COOP_MODEL STREQUAL "iiwa14")
   if(COOP_TARGET_SCALAR STREQUAL "float")
-    set(cycle_ceiling 4631000)
+    set(cycle_ceiling 4514000)
   else()
-    set(cycle_ceiling 3863000)
+    set(cycle_ceiling 3739000)
   endif()
 elseif(COOP_TARGET_SCALAR STREQUAL "float")
-  set(cycle_ceiling 4678000)
+  set(cycle_ceiling 4561000)
 else()
-  set(cycle_ceiling 3898000)
+  set(cycle_ceiling 3774000)
 endif()
 add_test(NAME cortex_m.planner_cycle_constant_time
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/count_instructions.sh 1

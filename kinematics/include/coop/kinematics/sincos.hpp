@@ -32,38 +32,59 @@ constexpr double kPio2Mid = 6.07710050630396597660e-11;
 constexpr double kPio2Lo = 2.02226624879595063154e-21;
 }  // namespace sincos_detail
 
-/// sin and cos of every coefficient of a fixed-size array at once (vectorised
-/// by Eigen). Precondition: every x finite and |x| < 1e5.
-template <typename Derived>
-void sinCosArray(const Eigen::ArrayBase<Derived>& x, Eigen::ArrayBase<Derived>& s_out,
-                 Eigen::ArrayBase<Derived>& c_out) {
-  using namespace sincos_detail;
-  using Scalar = typename Derived::Scalar;
-  using Array = typename Derived::PlainObject;
+namespace sincos_detail {
+/// The kernel on a fixed-size array (every coefficient at once, as Eigen's
+/// vector arithmetic; T its plain type, In and Out its ArrayBase) or on one
+/// Scalar (T, In and Out the Scalar): the same operations either way, so the
+/// same bits.
+template <typename Scalar, typename T, typename In, typename Out>
+void sinCosKernel(const In& x, Out& s_out, Out& c_out) {
   const Scalar magic =
       std::is_same<Scalar, float>::value ? Scalar(12582912.0f) : Scalar(6755399441055744.0);
-  const Array k = (x * Scalar(kTwoOverPi) + magic) - magic;
-  const Array r = ((x - k * Scalar(kPio2Hi)) - k * Scalar(kPio2Mid)) - k * Scalar(kPio2Lo);
-  const Array z = r * r;
-  const Array ps =
+  const T k = (x * Scalar(kTwoOverPi) + magic) - magic;
+  const T r = ((x - k * Scalar(kPio2Hi)) - k * Scalar(kPio2Mid)) - k * Scalar(kPio2Lo);
+  const T z = r * r;
+  const T ps =
       Scalar(kS2) + z * (Scalar(kS3) + z * (Scalar(kS4) + z * (Scalar(kS5) + z * Scalar(kS6))));
-  const Array sin_r = r + r * z * (Scalar(kS1) + z * ps);
-  const Array pc =
-      Scalar(kC1) +
-      z * (Scalar(kC2) +
-           z * (Scalar(kC3) + z * (Scalar(kC4) + z * (Scalar(kC5) + z * Scalar(kC6)))));
-  const Array cos_r = Scalar(1) - Scalar(0.5) * z + z * z * pc;
+  const T sin_r = r + r * z * (Scalar(kS1) + z * ps);
+  const T pc = Scalar(kC1) +
+               z * (Scalar(kC2) +
+                    z * (Scalar(kC3) + z * (Scalar(kC4) + z * (Scalar(kC5) + z * Scalar(kC6)))));
+  const T cos_r = Scalar(1) - Scalar(0.5) * z + z * z * pc;
   // Quadrant k mod 4 as 0/1 arithmetic, no branch: odd = k mod 2 swaps sin and
   // cos, m = floor(k / 2) flips both signs when odd. floor(y / 2) of an integer
   // y is round(y / 2 - 1/4), by the same magic-number rounding.
-  const Array m = (k * Scalar(0.5) - Scalar(0.25) + magic) - magic;
-  const Array odd = k - Scalar(2) * m;
-  const Array m_odd = m - Scalar(2) * ((m * Scalar(0.5) - Scalar(0.25) + magic) - magic);
-  const Array flip = Scalar(1) - Scalar(2) * m_odd;
-  const Array even = Scalar(1) - odd;
+  const T m = (k * Scalar(0.5) - Scalar(0.25) + magic) - magic;
+  const T odd = k - Scalar(2) * m;
+  const T m_odd = m - Scalar(2) * ((m * Scalar(0.5) - Scalar(0.25) + magic) - magic);
+  const T flip = Scalar(1) - Scalar(2) * m_odd;
+  const T even = Scalar(1) - odd;
   // sin x = flip * (even sin_r + odd cos_r); cos x = flip * (even cos_r - odd sin_r).
   s_out = flip * (even * sin_r + odd * cos_r);
   c_out = flip * (even * cos_r - odd * sin_r);
+}
+}  // namespace sincos_detail
+
+/// sin and cos of every coefficient of a fixed-size array at once (vectorised
+/// by Eigen on the host). Precondition: every x finite and |x| < 1e5. The
+/// flash-constrained images (COOP_PLANNER_COMPACT), which have no vector unit,
+/// take a coefficient at a time: there each of the kernel's array terms was
+/// its own loop over a stack array.
+template <typename Derived>
+void sinCosArray(const Eigen::ArrayBase<Derived>& x, Eigen::ArrayBase<Derived>& s_out,
+                 Eigen::ArrayBase<Derived>& c_out) {
+  using Scalar = typename Derived::Scalar;
+#if !defined(COOP_PLANNER_COMPACT)
+  sincos_detail::sinCosKernel<Scalar, typename Derived::PlainObject>(x, s_out, c_out);
+#else
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    Scalar s;
+    Scalar c;
+    sincos_detail::sinCosKernel<Scalar, Scalar>(x.derived().coeff(i), s, c);
+    s_out.derived().coeffRef(i) = s;
+    c_out.derived().coeffRef(i) = c;
+  }
+#endif
 }
 
 /// Writes sin(x) and cos(x): the array kernel on one coefficient (the same
