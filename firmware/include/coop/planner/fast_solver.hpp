@@ -72,8 +72,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 
+#include "coop/kinematics/elementwise.hpp"
 #include "coop/planner/chord_exit.hpp"
 #include "coop/planner/gain_matrices.hpp"
 #include "coop/planner/modified_newton.hpp"
@@ -220,120 +220,69 @@ GainShape gainWeightedShape(const Params<Scalar, Model>& pe, const GainShape& sh
   return s;
 }
 
-/// Integral of s * r over the radii above r for the smooth weight s (see the
-/// header comment), elementwise.
-///
-/// This and the two below have two forms of the same arithmetic (the same
-/// operations in the same order). The host's are Eigen
-/// expressions: vectorised, and branch-free, which keeps the host's cycle
-/// constant. The flash-constrained images' (COOP_PLANNER_COMPACT) make one
-/// pass per element: Eigen's evaluated terms there were each a loop over a
-/// stack array, and cost the M7's cycle 8 % and the M4F's 22 % (measured
-/// 2026-12-25). Written as loops on the host, either GCC branched on the
-/// clamps (the host cycle's spread 0.20 -> 0.70 %) or, with the clamps left to
-/// Eigen, the fixed LocalOptim took 7.4 % more instructions (CONVERGENCE.md
-/// (t)). The images check their results against the host's.
-template <typename Scalar, typename Derived>
-auto smoothObstaclePotential(const Eigen::ArrayBase<Derived>& r, Scalar r_obs, Scalar band) {
-  const Scalar inner = r_obs - band;  // below it the weight is 1: Phi grows as -r^2 / 2
-#if !defined(COOP_PLANNER_COMPACT)
-  const auto u = ((r_obs - r) / band).max(Scalar(0)).min(Scalar(1)).eval();
-  const auto u2 = (u * u).eval();
-  const auto H1 = (u2 * u - Scalar(0.5) * u2 * u2).eval();                      // int_0^u h
-  const auto H2 = (Scalar(0.75) * u2 * u2 - Scalar(0.4) * u2 * u2 * u).eval();  // int_0^u u h
-  const auto rin = r.min(inner).eval();
-  return (band * (r_obs * H1 - band * H2) + Scalar(0.5) * (inner * inner - rin * rin)).eval();
-#else
-  typename Derived::PlainObject phi;
-  for (Eigen::Index i = 0; i < r.size(); ++i) {
-    const Scalar ri = r.derived().coeff(i);
-    const Scalar u = std::min(std::max((r_obs - ri) / band, Scalar(0)), Scalar(1));
-    const Scalar u2 = u * u;
-    const Scalar H1 = u2 * u - Scalar(0.5) * u2 * u2;                      // int_0^u h
-    const Scalar H2 = Scalar(0.75) * u2 * u2 - Scalar(0.4) * u2 * u2 * u;  // int_0^u u h
-    const Scalar rin = std::min(ri, inner);
-    phi(i) = band * (r_obs * H1 - band * H2) + Scalar(0.5) * (inner * inner - rin * rin);
+// The kernels of P's obstacle and limit terms (elementwise.hpp: one
+// formula, on whole arrays on the host, vectorised and branch-free, which
+// keeps the host's cycle constant; a coefficient at a time in the
+// flash-constrained images, where Eigen's evaluated terms were each a loop
+// over a stack array and cost the M7's cycle 8 % and the M4F's 22 %, measured
+// 2026-12-25). Scalar clamps on the host made GCC branch (the host cycle's
+// spread 0.20 -> 0.70 %, CONVERGENCE.md (t)), so the clamps are elementwise's.
+
+/// Distance from an obstacle (a point, or a line through it with unit
+/// direction u; u = 0 for a point) of the point at r = point - obstacle (U:
+/// T, or the scalar of one obstacle). Forced inline: out of line, GCC's call
+/// cost the host's fixed LocalOptim 3 %.
+struct DistanceFromObstacle {
+  template <typename T, typename U>
+  [[gnu::always_inline]] inline T operator()(const T& rx, const T& ry, const T& rz, const U& ux,
+                                             const U& uy, const U& uz) const {
+    const T along = rx * ux + ry * uy + rz * uz;
+    const T dx = rx - along * ux;
+    const T dy = ry - along * uy;
+    const T dz = rz - along * uz;
+    return T(elementwise::squareRoot(dx * dx + dy * dy + dz * dz));
   }
-  return phi;
-#endif
-}
+};
+
+/// Integral of s * r over the radii above r for the smooth weight s (see the
+/// header comment).
+struct SmoothObstaclePotential {
+  template <typename T, typename Scalar>
+  T operator()(const T& r, Scalar r_obs, Scalar band) const {
+    const Scalar inner = r_obs - band;  // below it the weight is 1: Phi grows as -r^2 / 2
+    const T u = elementwise::clampUnit((r_obs - r) / band);
+    const T u2 = u * u;
+    const T H1 = u2 * u - Scalar(0.5) * u2 * u2;                      // int_0^u h
+    const T H2 = Scalar(0.75) * u2 * u2 - Scalar(0.4) * u2 * u2 * u;  // int_0^u u h
+    const T rin = elementwise::minWith(r, inner);
+    return T(band * (r_obs * H1 - band * H2) + Scalar(0.5) * (inner * inner - rin * rin));
+  }
+};
 
 /// Potential of one joint-limit side at depth u = (edge distance) / margin,
 /// per unit K_lim W_lim margin^2: int_0^u x h(x) dx, continued as x for x > 1.
-/// (Two forms, as smoothObstaclePotential.)
-template <typename Derived>
-auto limitPotential(const Eigen::ArrayBase<Derived>& u) {
-  using Scalar = typename Derived::Scalar;
-#if !defined(COOP_PLANNER_COMPACT)
-  const auto c = u.max(Scalar(0)).min(Scalar(1)).eval();
-  const auto c2 = (c * c).eval();
-  const auto over = u.max(Scalar(1)).eval();
-  return (Scalar(0.75) * c2 * c2 - Scalar(0.4) * c2 * c2 * c +
-          Scalar(0.5) * (over * over - Scalar(1)))
-      .eval();
-#else
-  typename Derived::PlainObject phi;
-  for (Eigen::Index i = 0; i < u.size(); ++i) {
-    const Scalar ui = u.derived().coeff(i);
-    const Scalar c = std::min(std::max(ui, Scalar(0)), Scalar(1));
-    const Scalar c2 = c * c;
-    const Scalar over = std::max(ui, Scalar(1));
-    phi(i) = Scalar(0.75) * c2 * c2 - Scalar(0.4) * c2 * c2 * c +
-             Scalar(0.5) * (over * over - Scalar(1));
+struct LimitPotential {
+  template <typename T>
+  T operator()(const T& u) const {
+    using Scalar = elementwise::ScalarOf<T>;
+    const T c = elementwise::clampUnit(u);
+    const T c2 = c * c;
+    const T over = elementwise::maxWith(u, Scalar(1));
+    return T(Scalar(0.75) * c2 * c2 - Scalar(0.4) * c2 * c2 * c +
+             Scalar(0.5) * (over * over - Scalar(1)));
   }
-  return phi;
-#endif
-}
+};
 
-/// Element i of an obstacle direction's component: an Array's, or the
-/// scalar of one obstacle.
-template <typename U>
-auto directionComponent(const U& u, Eigen::Index i) {
-  if constexpr (std::is_arithmetic_v<U>) {
-    return u;
-  } else {
-    return u.coeff(i);
+/// Both sides' LimitPotential at q, for the limits lo and hi and the margin m.
+struct LimitTerm {
+  template <typename Q, typename L, typename H, typename Scalar>
+  elementwise::Plain<Q> operator()(const Q& q, const L& lo, const H& hi, Scalar m) const {
+    using T = elementwise::Plain<Q>;
+    const T u_lo = (lo + m - q) / m;
+    const T u_hi = (q - (hi - m)) / m;
+    return T(LimitPotential{}(u_lo) + LimitPotential{}(u_hi));
   }
-}
-
-/// Distance from an obstacle (a point, or a line through it with unit
-/// direction u; u = 0 for a point) of the points at r = point - obstacle,
-/// elementwise: Array is the type of rx, ry, rz; U that of the direction
-/// components (an Array of the same size, or a scalar for one obstacle).
-/// (Two forms, as smoothObstaclePotential.) Forced inline: out of line,
-/// GCC's call cost 1.5 % of the fixed LocalOptim.
-template <typename Array, typename R, typename U>
-[[gnu::always_inline]] inline Array distanceFromObstacle(const R& rx_in, const R& ry_in,
-                                                         const R& rz_in, const U& ux, const U& uy,
-                                                         const U& uz) {
-#if !defined(COOP_PLANNER_COMPACT)
-  const Array rx = rx_in;
-  const Array ry = ry_in;
-  const Array rz = rz_in;
-  const Array along = rx * ux + ry * uy + rz * uz;
-  const Array dx = rx - along * ux;
-  const Array dy = ry - along * uy;
-  const Array dz = rz - along * uz;
-  return (dx * dx + dy * dy + dz * dz).sqrt();
-#else
-  using Scalar = typename Array::Scalar;
-  Array distance;
-  for (Eigen::Index i = 0; i < distance.size(); ++i) {
-    const Scalar rx = rx_in.coeff(i);
-    const Scalar ry = ry_in.coeff(i);
-    const Scalar rz = rz_in.coeff(i);
-    const Scalar vx = directionComponent(ux, i);
-    const Scalar vy = directionComponent(uy, i);
-    const Scalar vz = directionComponent(uz, i);
-    const Scalar along = rx * vx + ry * vy + rz * vz;
-    const Scalar dx = rx - along * vx;
-    const Scalar dy = ry - along * vy;
-    const Scalar dz = rz - along * vz;
-    distance(i) = std::sqrt(dx * dx + dy * dy + dz * dz);
-  }
-  return distance;
-#endif
-}
+};
 
 /// Sum over the POIs from first_poi on and the obstacle slots of in_use *
 /// smoothObstaclePotential(distance) at the POIs in ws: P's obstacle term
@@ -357,18 +306,22 @@ Scalar obstaclePotential(const Params<Scalar, Model>& pe, const PlannerWorkspace
   poiCoordinates(ws, px, py, pz);
   PoiArray per_poi = PoiArray::Zero();
   for (int n = 0; n < ws.visited_slots; ++n) {
-    const PoiArray r = distanceFromObstacle<PoiArray>(px - ws.ox(n), py - ws.oy(n), pz - ws.oz(n),
-                                                      ws.ux(n), ws.uy(n), ws.uz(n));
-    per_poi += ws.in_use(n) * smoothObstaclePotential(r, pe.r_obs, pe.obstacle_band);
+    const PoiArray r =
+        elementwise::apply<PoiArray>(DistanceFromObstacle{}, px - ws.ox(n), py - ws.oy(n),
+                                     pz - ws.oz(n), ws.ux(n), ws.uy(n), ws.uz(n));
+    per_poi += ws.in_use(n) * elementwise::apply<PoiArray>(SmoothObstaclePotential{}, r, pe.r_obs,
+                                                           pe.obstacle_band);
   }
   for (int j = first_poi; j < kPoiCount; ++j) obs += per_poi(j);
 #else
   using SlotArray = typename PlannerWorkspace<Scalar, Model>::SlotArray;
   for (int j = first_poi; j < kPoiCount; ++j) {
     const Vec3<Scalar> x = poiAt(ws, j);
-    const SlotArray r = distanceFromObstacle<SlotArray>(x.x() - ws.ox, x.y() - ws.oy, x.z() - ws.oz,
-                                                        ws.ux, ws.uy, ws.uz);
-    obs += (ws.in_use * smoothObstaclePotential(r, pe.r_obs, pe.obstacle_band)).sum();
+    const SlotArray r = elementwise::apply<SlotArray>(
+        DistanceFromObstacle{}, x.x() - ws.ox, x.y() - ws.oy, x.z() - ws.oz, ws.ux, ws.uy, ws.uz);
+    obs += (ws.in_use *
+            elementwise::apply<SlotArray>(SmoothObstaclePotential{}, r, pe.r_obs, pe.obstacle_band))
+               .sum();
   }
 #endif
   return obs;
@@ -384,12 +337,8 @@ Scalar potential(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p
   evaluatePose(robot, ws, q);
   // Diagonal weights (the paper's scalars; ws prepared with pe's shape)
   // multiply element-wise: the full products add exact zeros to the same
-  // sums. The flash-constrained builds keep the full products (less code).
-#if defined(COOP_PLANNER_COMPACT)
-  constexpr bool kElementWise = false;
-#else
-  constexpr bool kElementWise = true;
-#endif
+  // sums. (In the images too, as the system's terms do: 2 % of the M7's
+  // cycle for 160 B of flash, CONVERGENCE.md (u).)
   Scalar P = Scalar(0);
   if (with_transport) {
     const Vec6<Scalar> x = poseError(b_T_goal, ws.b_T_obj);
@@ -400,7 +349,7 @@ Scalar potential(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p
     ws.trial_goal = b_T_goal;
     ws.trial_pose_current = ws.pose_current;
 #endif
-    if (kElementWise && ws.w1_diagonal) {
+    if (ws.w1_diagonal) {
       P += Scalar(0.5) * x.dot(pe.W1.diagonal().cwiseProduct(x));
     } else {
       P += Scalar(0.5) * x.dot(pe.W1 * x);
@@ -408,15 +357,16 @@ Scalar potential(const RobotSetup<Scalar>& robot, const Params<Scalar, Model>& p
   }
   P += pe.W_obs(0, 0) * obstaclePotential(pe, ws, first_poi);
   const JointVector<Scalar, Model> e = q - pe.q_mpb;
-  if (kElementWise && ws.joint_terms_diagonal) {
+  if (ws.joint_terms_diagonal) {
     P += Scalar(0.5) * e.dot(ws.w3_diagonal.cwiseProduct(e));
   } else {
     P += Scalar(0.5) * e.dot(pe.W3 * e);
   }
   const Scalar m = pe.limit_margin;
-  const auto u_lo = ((ws.q_lo.array() + m - q.array()) / m).eval();
-  const auto u_hi = ((q.array() - (ws.q_hi.array() - m)) / m).eval();
-  P += pe.W_lim * m * m * (limitPotential(u_lo) + limitPotential(u_hi)).sum();
+  using JointArray = Eigen::Array<Scalar, Model::kDof, 1>;
+  P += pe.W_lim * m * m *
+       elementwise::apply<JointArray>(LimitTerm{}, q.array(), ws.q_lo.array(), ws.q_hi.array(), m)
+           .sum();
   return P;
 }
 
