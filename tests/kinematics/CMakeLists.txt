@@ -4,6 +4,7 @@ coop_add_test(test_jacobian_derivative test_jacobian_derivative.cpp LIBS coop::k
 coop_add_test(test_directional_motion test_directional_motion.cpp LIBS coop::kinematics)
 coop_add_test(test_so3 test_so3.cpp LIBS coop::kinematics)
 coop_add_test(test_sincos test_sincos.cpp LIBS coop::kinematics)
+coop_add_test(test_elementwise test_elementwise.cpp test_elementwise_compact.cpp LIBS coop::kinematics)
 coop_add_test(test_atan2 test_atan2.cpp LIBS coop::kinematics)
 coop_add_test(test_pose_mean test_pose_mean.cpp LIBS coop::kinematics)
 

@@ -6,8 +6,11 @@
 // flash-constrained images, COOP_PLANNER_COMPACT, which have no vector unit:
 // there each evaluated array term was its own loop over a stack array, so
 // one pass per coefficient costs a fraction of it). The kernel's operations
-// are the same either way, in the same order. The clamps and the root below
-// take either kind of operand, so one kernel serves both.
+// are the same either way, in the same order: the same bits in double; in
+// float Eigen's vectorised square root (EIGEN_FAST_MATH) is within an ulp or
+// two of the correctly rounded one (tests/kinematics/test_elementwise.cpp).
+// The clamps and the root below take either kind of operand, so one kernel
+// serves both.
 
 #include <algorithm>
 #include <cmath>
