@@ -213,7 +213,7 @@ void evaluatePose(const RobotSetup<Scalar>& robot, PlannerWorkspace<Scalar, Mode
                   const JointVector<Scalar, Model>& q) {
   if (!ws.fixed_work && ws.pose_current && sameBits(q, ws.kin_q)) return;
   forwardKinematics(ws.kin, q);
-  ws.b_T_obj = ws.kin.tcp * robot.ee_T_obj;
+  Transform<Scalar>::compose(ws.kin.tcp, robot.ee_T_obj, ws.b_T_obj);
 #if !defined(COOP_PLANNER_COMPACT)
   ws.trial_pose_current = false;
   ws.poi_jv_current.fill(false);

@@ -392,12 +392,9 @@ COOP_PLANNER_NOINLINE void addTransportHessian(const Params<Scalar, Model>& p,
                                                JointMatrix<Scalar, Model>& H) {
   // Transport: b = J^T W x~, dx~/dq = -[J_v; Jr^-1(phi) J_w]. Diagonal gains
   // (the paper's scalars; a property of the parameters, fixed for the call)
-  // multiply element-wise: the same numbers as the full products.
-#if defined(COOP_PLANNER_COMPACT)
-  const bool diagonal = false;  // the full products: less code in the flash-constrained builds
-#else
+  // multiply element-wise: the same numbers as the full products (in the
+  // images too: 2.2 % of the M7's cycle for 8 B of flash, CONVERGENCE.md (u)).
   const bool diagonal = ws.w1_diagonal && ws.k_trp_diagonal;
-#endif
   const Mat6<Scalar> W = gainProduct(p.W1, p.K_trp, diagonal);
   const Vec6<Scalar>& x = ws.pose_error;
   Vec6<Scalar> y;

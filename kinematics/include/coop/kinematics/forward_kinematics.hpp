@@ -91,7 +91,9 @@ void forwardJoints(KinematicsData<Scalar, Model>& data, const JointVector<Scalar
 /// Precondition: q finite (not checked here; the planner validates its inputs).
 template <typename Scalar, typename Model>
 void forwardKinematics(KinematicsData<Scalar, Model>& data, const JointVector<Scalar, Model>& q) {
-  data.frames[0] = Transform<Scalar>::identity();
+  // In place (a temporary's copy was a memcpy call in the bare-metal images).
+  data.frames[0].R.setIdentity();
+  data.frames[0].p.setZero();
   detail::forwardJoints(data, q, std::make_index_sequence<static_cast<std::size_t>(Model::kDof)>{});
   const Transform<Scalar>& last = data.frames[static_cast<std::size_t>(Model::kDof)];
   data.flange.R = last.R;

@@ -58,10 +58,16 @@ struct Transform {
 
   Transform operator*(const Transform& other) const {
     Transform out;
-    out.R.noalias() = R * other.R;
-    out.p.noalias() = R * other.p;
-    out.p += p;
+    compose(*this, other, out);
     return out;
+  }
+
+  /// out = a * b in place, for out neither a nor b: no temporary to copy (a
+  /// 72-byte memcpy per product in the bare-metal images).
+  static void compose(const Transform& a, const Transform& b, Transform& out) {
+    out.R.noalias() = a.R * b.R;
+    out.p.noalias() = a.R * b.p;
+    out.p += a.p;
   }
 
   /// Applies the transform to a point: returns R x + p.
