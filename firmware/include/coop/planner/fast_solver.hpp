@@ -285,7 +285,7 @@ struct LimitTerm {
 };
 
 /// Sum over the POIs from first_poi on and the obstacle slots of in_use *
-/// smoothObstaclePotential(distance) at the POIs in ws: P's obstacle term
+/// SmoothObstaclePotential(DistanceFromObstacle) at the POIs in ws: P's obstacle term
 /// without its weight.
 ///
 /// Every POI at once, a slot at a time over the visited slots

@@ -109,7 +109,9 @@ auto coefficientOf(const X& x, Eigen::Index i) {
 
 /// The Array of kernel(operands...) elementwise: on whole arrays on the host,
 /// a coefficient at a time in the compact images. Operands: array
-/// expressions of Array's size, or scalars (the same for every element).
+/// expressions of Array's size, or scalars (the same for every element). A
+/// kernel returns a plain value (Plain of its operand), never an Eigen
+/// expression: one would refer to the kernel's locals after it returned.
 /// Forced inline, so that the kernel's arithmetic meets its operands'
 /// (measured 2026-12-25: an out-of-line obstacle distance cost the host's
 /// fixed LocalOptim 3 %).
