@@ -128,4 +128,21 @@ template <typename Array, typename Kernel, typename... Operands>
 #endif
 }
 
+/// kernel(operand, outputs...) elementwise, for a kernel that writes several
+/// results (each output an array of the operand's size, taken by reference):
+/// on the whole array on the host, a coefficient at a time in the compact
+/// images. The kernel assigns plain values to its outputs, as apply's
+/// returns them.
+template <typename Kernel, typename Operand, typename... Outputs>
+[[gnu::always_inline]] inline void applyInto(const Kernel& kernel, const Operand& operand,
+                                             Outputs&... outputs) {
+#if !defined(COOP_PLANNER_COMPACT)
+  kernel(detail::wholeOperand(operand), outputs...);
+#else
+  for (Eigen::Index i = 0; i < operand.size(); ++i) {
+    kernel(operand.coeff(i), outputs.coeffRef(i)...);
+  }
+#endif
+}
+
 }  // namespace coop::elementwise

@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include "coop/kinematics/elementwise.hpp"
+
 namespace coop {
 
 namespace sincos_detail {
@@ -30,75 +32,69 @@ constexpr double kTwoOverPi = 6.36619772367581382433e-01;
 constexpr double kPio2Hi = 1.57079632673412561417e+00;
 constexpr double kPio2Mid = 6.07710050630396597660e-11;
 constexpr double kPio2Lo = 2.02226624879595063154e-21;
-}  // namespace sincos_detail
 
-namespace sincos_detail {
-/// The kernel on a fixed-size array (every coefficient at once, as Eigen's
-/// vector arithmetic; T its plain type, In and Out its ArrayBase) or on one
-/// Scalar (T, In and Out the Scalar): the same operations either way, so the
-/// same bits.
-template <typename Scalar, typename T, typename In, typename Out>
-void sinCosKernel(const In& x, Out& s_out, Out& c_out) {
-  const Scalar magic =
-      std::is_same<Scalar, float>::value ? Scalar(12582912.0f) : Scalar(6755399441055744.0);
-  const T k = (x * Scalar(kTwoOverPi) + magic) - magic;
-  const T r = ((x - k * Scalar(kPio2Hi)) - k * Scalar(kPio2Mid)) - k * Scalar(kPio2Lo);
-  const T z = r * r;
-  const T ps =
-      Scalar(kS2) + z * (Scalar(kS3) + z * (Scalar(kS4) + z * (Scalar(kS5) + z * Scalar(kS6))));
-  const T sin_r = r + r * z * (Scalar(kS1) + z * ps);
-  const T pc = Scalar(kC1) +
-               z * (Scalar(kC2) +
-                    z * (Scalar(kC3) + z * (Scalar(kC4) + z * (Scalar(kC5) + z * Scalar(kC6)))));
-  const T cos_r = Scalar(1) - Scalar(0.5) * z + z * z * pc;
-  // Quadrant k mod 4 as 0/1 arithmetic, no branch: odd = k mod 2 swaps sin and
-  // cos, m = floor(k / 2) flips both signs when odd. floor(y / 2) of an integer
-  // y is round(y / 2 - 1/4), by the same magic-number rounding.
-  const T m = (k * Scalar(0.5) - Scalar(0.25) + magic) - magic;
-  const T odd = k - Scalar(2) * m;
-  const T m_odd = m - Scalar(2) * ((m * Scalar(0.5) - Scalar(0.25) + magic) - magic);
-  const T flip = Scalar(1) - Scalar(2) * m_odd;
-  const T even = Scalar(1) - odd;
-  // sin x = flip * (even sin_r + odd cos_r); cos x = flip * (even cos_r - odd sin_r).
-  s_out = flip * (even * sin_r + odd * cos_r);
-  c_out = flip * (even * cos_r - odd * sin_r);
-}
+// Out of line in the flash-constrained images (COOP_PLANNER_COMPACT): one
+// copy of the kernel's code for every caller (inlined, forward kinematics and
+// the rotations' callers each took one: +928 B of the M7 image's flash,
+// measured 2026-12-25).
+#if defined(COOP_PLANNER_COMPACT)
+#define COOP_SINCOS_KERNEL_LINKAGE __attribute__((noinline))
+#else
+#define COOP_SINCOS_KERNEL_LINKAGE
+#endif
+
+/// The kernel, for elementwise::applyInto: on a fixed-size array (every
+/// coefficient at once, as Eigen's vector arithmetic) or on one scalar, the
+/// same operations either way, so the same bits.
+struct SinCosKernel {
+  template <typename X, typename Out>
+  COOP_SINCOS_KERNEL_LINKAGE void operator()(const X& x, Out& s_out, Out& c_out) const {
+    using T = elementwise::Plain<X>;
+    using Scalar = elementwise::ScalarOf<X>;
+    const Scalar magic =
+        std::is_same<Scalar, float>::value ? Scalar(12582912.0f) : Scalar(6755399441055744.0);
+    const T k = (x * Scalar(kTwoOverPi) + magic) - magic;
+    const T r = ((x - k * Scalar(kPio2Hi)) - k * Scalar(kPio2Mid)) - k * Scalar(kPio2Lo);
+    const T z = r * r;
+    const T ps =
+        Scalar(kS2) + z * (Scalar(kS3) + z * (Scalar(kS4) + z * (Scalar(kS5) + z * Scalar(kS6))));
+    const T sin_r = r + r * z * (Scalar(kS1) + z * ps);
+    const T pc = Scalar(kC1) +
+                 z * (Scalar(kC2) +
+                      z * (Scalar(kC3) + z * (Scalar(kC4) + z * (Scalar(kC5) + z * Scalar(kC6)))));
+    const T cos_r = Scalar(1) - Scalar(0.5) * z + z * z * pc;
+    // Quadrant k mod 4 as 0/1 arithmetic, no branch: odd = k mod 2 swaps sin
+    // and cos, m = floor(k / 2) flips both signs when odd. floor(y / 2) of an
+    // integer y is round(y / 2 - 1/4), by the same magic-number rounding.
+    const T m = (k * Scalar(0.5) - Scalar(0.25) + magic) - magic;
+    const T odd = k - Scalar(2) * m;
+    const T m_odd = m - Scalar(2) * ((m * Scalar(0.5) - Scalar(0.25) + magic) - magic);
+    const T flip = Scalar(1) - Scalar(2) * m_odd;
+    const T even = Scalar(1) - odd;
+    // sin x = flip * (even sin_r + odd cos_r); cos x = flip * (even cos_r - odd sin_r).
+    s_out = flip * (even * sin_r + odd * cos_r);
+    c_out = flip * (even * cos_r - odd * sin_r);
+  }
+};
 }  // namespace sincos_detail
 
 /// sin and cos of every coefficient of a fixed-size array at once (vectorised
-/// by Eigen on the host). Precondition: every x finite and |x| < 1e5. The
-/// flash-constrained images (COOP_PLANNER_COMPACT), which have no vector unit,
-/// take a coefficient at a time: there each of the kernel's array terms was
-/// its own loop over a stack array.
+/// by Eigen on the host; a coefficient at a time in the flash-constrained
+/// images, COOP_PLANNER_COMPACT, which have no vector unit: elementwise.hpp).
+/// Precondition: every x finite and |x| < 1e5.
 template <typename Derived>
 void sinCosArray(const Eigen::ArrayBase<Derived>& x, Eigen::ArrayBase<Derived>& s_out,
                  Eigen::ArrayBase<Derived>& c_out) {
-  using Scalar = typename Derived::Scalar;
-#if !defined(COOP_PLANNER_COMPACT)
-  sincos_detail::sinCosKernel<Scalar, typename Derived::PlainObject>(x, s_out, c_out);
-#else
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
-    Scalar s;
-    Scalar c;
-    sincos_detail::sinCosKernel<Scalar, Scalar>(x.derived().coeff(i), s, c);
-    s_out.derived().coeffRef(i) = s;
-    c_out.derived().coeffRef(i) = c;
-  }
-#endif
+  elementwise::applyInto(sincos_detail::SinCosKernel{}, x.derived(), s_out.derived(),
+                         c_out.derived());
 }
 
-/// Writes sin(x) and cos(x): the array kernel on one coefficient (the same
-/// bits as sinCosArray). Precondition: x finite and |x| < 1e5.
+/// Writes sin(x) and cos(x): the array kernel on one scalar (the same bits
+/// as sinCosArray). Precondition: x finite and |x| < 1e5.
 template <typename Scalar>
 void sinCos(Scalar x, Scalar& s, Scalar& c) {
   static_assert(std::is_floating_point<Scalar>::value, "sinCos needs a floating-point type");
-  using One = Eigen::Array<Scalar, 1, 1>;
-  const One in = One::Constant(x);
-  One s_out;
-  One c_out;
-  sinCosArray(in, s_out, c_out);
-  s = s_out(0);
-  c = c_out(0);
+  sincos_detail::SinCosKernel{}(x, s, c);
 }
 
 }  // namespace coop
