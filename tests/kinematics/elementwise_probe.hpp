@@ -32,6 +32,26 @@ Scalar probeReference(Scalar x, Scalar y, Scalar s) {
   return c * y + lo - hi + std::sqrt(x * x + y * y);
 }
 
+/// A kernel with two outputs, for elementwise::applyInto.
+template <typename Tag>
+struct ProbePairKernel {
+  template <typename T, typename Out>
+  void operator()(const T& x, Out& a_out, Out& b_out) const {
+    using Scalar = elementwise::ScalarOf<T>;
+    const elementwise::Plain<T> c = elementwise::clampUnit(x);
+    a_out = x * x + c;
+    b_out = elementwise::maxWith(x, Scalar(0.5)) - c * x;
+  }
+};
+
+/// ProbePairKernel on one coefficient with plain comparisons.
+template <typename Scalar>
+void probePairReference(Scalar x, Scalar& a, Scalar& b) {
+  const Scalar c = x < Scalar(0) ? Scalar(0) : (x > Scalar(1) ? Scalar(1) : x);
+  a = x * x + c;
+  b = (x > Scalar(0.5) ? x : Scalar(0.5)) - c * x;
+}
+
 using Array8d = Eigen::Array<double, 8, 1>;
 using Array8f = Eigen::Array<float, 8, 1>;
 
@@ -54,5 +74,7 @@ struct PerCoefficient {};
 /// with COOP_PLANNER_COMPACT).
 Array8d applyCompact(const Array8d& x, const Array8d& y, double s);
 Array8f applyCompact(const Array8f& x, const Array8f& y, float s);
+/// applyInto's outputs in the compact form.
+void applyIntoCompact(const Array8d& x, Array8d& a, Array8d& b);
 
 }  // namespace coop::elementwise_test

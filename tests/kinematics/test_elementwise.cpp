@@ -56,6 +56,26 @@ TEST(Elementwise, FloatFormsAgreeToWithinEigensVectorSquareRoot) {
   }
 }
 
+TEST(Elementwise, ApplyIntoWritesEachOutputAsTheScalarKernelInBothForms) {
+  const Array8d x = probeX() * 1.5 - 0.25;  // below 0, inside [0, 1], above 1
+  Array8d whole_a;
+  Array8d whole_b;
+  // An expression operand, evaluated once for the kernel.
+  elementwise::applyInto(ProbePairKernel<WholeArrays>{}, x + 0.0, whole_a, whole_b);
+  Array8d compact_a;
+  Array8d compact_b;
+  applyIntoCompact(x, compact_a, compact_b);
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    double a;
+    double b;
+    probePairReference(x(i), a, b);
+    EXPECT_TRUE(sameBits(whole_a(i), a)) << "coefficient " << i;
+    EXPECT_TRUE(sameBits(whole_b(i), b)) << "coefficient " << i;
+    EXPECT_TRUE(sameBits(compact_a(i), a)) << "coefficient " << i;
+    EXPECT_TRUE(sameBits(compact_b(i), b)) << "coefficient " << i;
+  }
+}
+
 TEST(Elementwise, ScalarOperandsAndTypesAreThoseOfTheKernel) {
   static_assert(std::is_same_v<elementwise::Plain<double>, double>);
   static_assert(std::is_same_v<elementwise::Plain<const Array8d&>, Array8d>);
