@@ -38,7 +38,11 @@ namespace detail {
 
 /// Joint I's frame from frame I-1. R RotX(alpha) has columns (R0, Y, Z); the
 /// DH constants are compile-time, so the multiples of pi/2 in alpha and the
-/// zeros in a and d cost no arithmetic.
+/// zeros in a and d cost no arithmetic. A row at a time in scalars: Eigen's
+/// 3-vector expressions, which the images do not unroll
+/// (EIGEN_UNROLLING_LIMIT=0), were a loop and a stack copy per term there
+/// (about 4x the instructions of this, measured 2026-12-25); the same
+/// operations in the same order, so the same bits.
 template <typename Scalar, typename Model, std::size_t I>
 void forwardJoint(KinematicsData<Scalar, Model>& data,
                   const Eigen::Array<Scalar, Model::kDof, 1>& sin_q,
@@ -48,36 +52,42 @@ void forwardJoint(KinematicsData<Scalar, Model>& data,
   Transform<Scalar>& next = data.frames[I + 1];
   const Scalar st = sin_q(static_cast<Eigen::Index>(I));
   const Scalar ct = cos_q(static_cast<Eigen::Index>(I));
-  const auto R0 = prev.R.col(0);
-  Vec3<Scalar> Y;
-  Vec3<Scalar> Z;
-  if constexpr (kRow.cos_alpha == 1.0 && kRow.sin_alpha == 0.0) {
-    Y = prev.R.col(1);
-    Z = prev.R.col(2);
-  } else if constexpr (kRow.cos_alpha == 0.0 && kRow.sin_alpha == 1.0) {
-    Y = prev.R.col(2);
-    Z = -prev.R.col(1);
-  } else if constexpr (kRow.cos_alpha == 0.0 && kRow.sin_alpha == -1.0) {
-    Y = -prev.R.col(2);
-    Z = prev.R.col(1);
-  } else {
-    const Scalar ca = Scalar(kRow.cos_alpha);
-    const Scalar sa = Scalar(kRow.sin_alpha);
-    Y = ca * prev.R.col(1) + sa * prev.R.col(2);
-    Z = ca * prev.R.col(2) - sa * prev.R.col(1);
+#pragma GCC unroll 3
+  for (int r = 0; r < 3; ++r) {
+    const Scalar r0 = prev.R(r, 0);
+    Scalar y;
+    Scalar z;
+    if constexpr (kRow.cos_alpha == 1.0 && kRow.sin_alpha == 0.0) {
+      y = prev.R(r, 1);
+      z = prev.R(r, 2);
+    } else if constexpr (kRow.cos_alpha == 0.0 && kRow.sin_alpha == 1.0) {
+      y = prev.R(r, 2);
+      z = -prev.R(r, 1);
+    } else if constexpr (kRow.cos_alpha == 0.0 && kRow.sin_alpha == -1.0) {
+      y = -prev.R(r, 2);
+      z = prev.R(r, 1);
+    } else {
+      const Scalar ca = Scalar(kRow.cos_alpha);
+      const Scalar sa = Scalar(kRow.sin_alpha);
+      y = ca * prev.R(r, 1) + sa * prev.R(r, 2);
+      z = ca * prev.R(r, 2) - sa * prev.R(r, 1);
+    }
+    // RotZ(theta): (R0 ct + Y st, Y ct - R0 st, Z); TransX(a) then TransZ(d).
+    Scalar p = prev.p(r);
+    if constexpr (kRow.a != 0.0) p += Scalar(kRow.a) * r0;
+    if constexpr (kRow.d != 0.0) p += Scalar(kRow.d) * z;
+    next.R(r, 0) = ct * r0 + st * y;
+    next.R(r, 1) = ct * y - st * r0;
+    next.R(r, 2) = z;
+    next.p(r) = p;
   }
-  // RotZ(theta): (R0 ct + Y st, Y ct - R0 st, Z); TransX(a) then TransZ(d).
-  next.R.col(0) = ct * R0 + st * Y;
-  next.R.col(1) = ct * Y - st * R0;
-  next.R.col(2) = Z;
-  next.p = prev.p;
-  if constexpr (kRow.a != 0.0) next.p += Scalar(kRow.a) * R0;
-  if constexpr (kRow.d != 0.0) next.p += Scalar(kRow.d) * Z;
 }
 
+/// Forced inline into forwardKinematics, as sinCosArray (see there).
 template <typename Scalar, typename Model, std::size_t... I>
-void forwardJoints(KinematicsData<Scalar, Model>& data, const JointVector<Scalar, Model>& q,
-                   std::index_sequence<I...>) {
+[[gnu::always_inline]] inline void forwardJoints(KinematicsData<Scalar, Model>& data,
+                                                 const JointVector<Scalar, Model>& q,
+                                                 std::index_sequence<I...>) {
   using Array = Eigen::Array<Scalar, Model::kDof, 1>;
   Array sin_q;
   Array cos_q;
@@ -96,15 +106,25 @@ void forwardKinematics(KinematicsData<Scalar, Model>& data, const JointVector<Sc
   data.frames[0].p.setZero();
   detail::forwardJoints(data, q, std::make_index_sequence<static_cast<std::size_t>(Model::kDof)>{});
   const Transform<Scalar>& last = data.frames[static_cast<std::size_t>(Model::kDof)];
-  data.flange.R = last.R;
-  data.flange.p = last.p + Scalar(Model::kFlangeOffset) * last.R.col(2);
-  // TCP = flange * TransZ(hand offset) * RotZ(hand yaw).
+  // TCP = flange * TransZ(hand offset) * RotZ(hand yaw); a row at a time, as
+  // forwardJoint.
   const Scalar cy = Scalar(Model::kHandYawCos);
   const Scalar sy = Scalar(Model::kHandYawSin);
-  data.tcp.R.col(0) = cy * last.R.col(0) + sy * last.R.col(1);
-  data.tcp.R.col(1) = cy * last.R.col(1) - sy * last.R.col(0);
-  data.tcp.R.col(2) = last.R.col(2);
-  data.tcp.p = data.flange.p + Scalar(Model::kHandOffset) * last.R.col(2);
+#pragma GCC unroll 3
+  for (int r = 0; r < 3; ++r) {
+    const Scalar x = last.R(r, 0);
+    const Scalar y = last.R(r, 1);
+    const Scalar z = last.R(r, 2);
+    const Scalar flange_p = last.p(r) + Scalar(Model::kFlangeOffset) * z;
+    data.flange.R(r, 0) = x;
+    data.flange.R(r, 1) = y;
+    data.flange.R(r, 2) = z;
+    data.flange.p(r) = flange_p;
+    data.tcp.R(r, 0) = cy * x + sy * y;
+    data.tcp.R(r, 1) = cy * y - sy * x;
+    data.tcp.R(r, 2) = z;
+    data.tcp.p(r) = flange_p + Scalar(Model::kHandOffset) * z;
+  }
 }
 
 }  // namespace coop

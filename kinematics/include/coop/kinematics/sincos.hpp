@@ -36,11 +36,11 @@ constexpr double kPio2Lo = 2.02226624879595063154e-21;
 // Out of line in the flash-constrained images (COOP_PLANNER_COMPACT): one
 // copy of the kernel's code for every caller (inlined, forward kinematics and
 // the rotations' callers each took one: +928 B of the M7 image's flash,
-// measured 2026-12-25).
+// measured 2026-12-25). Inlined on the host (see sinCosArray).
 #if defined(COOP_PLANNER_COMPACT)
 #define COOP_SINCOS_KERNEL_LINKAGE __attribute__((noinline))
 #else
-#define COOP_SINCOS_KERNEL_LINKAGE
+#define COOP_SINCOS_KERNEL_LINKAGE __attribute__((always_inline)) inline
 #endif
 
 /// The kernel, for elementwise::applyInto: on a fixed-size array (every
@@ -81,10 +81,14 @@ struct SinCosKernel {
 /// sin and cos of every coefficient of a fixed-size array at once (vectorised
 /// by Eigen on the host; a coefficient at a time in the flash-constrained
 /// images, COOP_PLANNER_COMPACT, which have no vector unit: elementwise.hpp).
-/// Precondition: every x finite and |x| < 1e5.
+/// Precondition: every x finite and |x| < 1e5. Forced inline (as its kernel
+/// on the host, and sinCos): GCC's own choice moved with unrelated changes to
+/// forward kinematics (out of line, the call and the arrays' copies cost the
+/// host's fixed LocalOptim up to 0.4 %, measured 2026-12-25).
 template <typename Derived>
-void sinCosArray(const Eigen::ArrayBase<Derived>& x, Eigen::ArrayBase<Derived>& s_out,
-                 Eigen::ArrayBase<Derived>& c_out) {
+[[gnu::always_inline]] inline void sinCosArray(const Eigen::ArrayBase<Derived>& x,
+                                               Eigen::ArrayBase<Derived>& s_out,
+                                               Eigen::ArrayBase<Derived>& c_out) {
   elementwise::applyInto(sincos_detail::SinCosKernel{}, x.derived(), s_out.derived(),
                          c_out.derived());
 }
@@ -92,7 +96,7 @@ void sinCosArray(const Eigen::ArrayBase<Derived>& x, Eigen::ArrayBase<Derived>& 
 /// Writes sin(x) and cos(x): the array kernel on one scalar (the same bits
 /// as sinCosArray). Precondition: x finite and |x| < 1e5.
 template <typename Scalar>
-void sinCos(Scalar x, Scalar& s, Scalar& c) {
+[[gnu::always_inline]] inline void sinCos(Scalar x, Scalar& s, Scalar& c) {
   static_assert(std::is_floating_point<Scalar>::value, "sinCos needs a floating-point type");
   sincos_detail::SinCosKernel{}(x, s, c);
 }
