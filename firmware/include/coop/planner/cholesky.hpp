@@ -37,18 +37,18 @@ class FixedCholesky {
   using Vector = Eigen::Matrix<Scalar, N, 1>;
 
   void compute(const Matrix& A) {
-COOP_UNROLL_ALWAYS
+    COOP_UNROLL_ALWAYS
     for (int j = 0; j < N; ++j) {
       Scalar d = A(j, j);
-COOP_UNROLL_ALWAYS
+      COOP_UNROLL_ALWAYS
       for (int k = 0; k < j; ++k) d -= L_(j, k) * L_(j, k);
       d = std::sqrt(std::max(d, std::numeric_limits<Scalar>::min()));
       L_(j, j) = d;
       inv_diag_(j) = Scalar(1) / d;
-COOP_UNROLL_ALWAYS
+      COOP_UNROLL_ALWAYS
       for (int i = j + 1; i < N; ++i) {
         Scalar s = A(i, j);
-COOP_UNROLL_ALWAYS
+        COOP_UNROLL_ALWAYS
         for (int k = 0; k < j; ++k) s -= L_(i, k) * L_(j, k);
         L_(i, j) = s * inv_diag_(j);
       }
@@ -59,12 +59,12 @@ COOP_UNROLL_ALWAYS
   template <int Cols>
   void forwardSubstitute(Eigen::Matrix<Scalar, N, Cols>& x) const {
     static_assert(Cols > 0, "a fixed number of right-hand sides");
-COOP_UNROLL
+    COOP_UNROLL
     for (int c = 0; c < Cols; ++c) {
-COOP_UNROLL
+      COOP_UNROLL
       for (int i = 0; i < N; ++i) {
         Scalar s = x(i, c);
-COOP_UNROLL
+        COOP_UNROLL
         for (int k = 0; k < i; ++k) s -= L_(i, k) * x(k, c);
         x(i, c) = s * inv_diag_(i);
       }
@@ -73,10 +73,10 @@ COOP_UNROLL
 
   /// x := L^-T x.
   void backSubstitute(Vector& x) const {
-COOP_UNROLL
+    COOP_UNROLL
     for (int i = N - 1; i >= 0; --i) {
       Scalar s = x(i);
-COOP_UNROLL
+      COOP_UNROLL
       for (int k = i + 1; k < N; ++k) s -= L_(k, i) * x(k);
       x(i) = s * inv_diag_(i);
     }
@@ -112,17 +112,26 @@ void gramLower(const Eigen::MatrixBase<RDerived>& R, Eigen::MatrixBase<HDerived>
   // debug-build aliasing check on a copy from a transpose trips GCC 12's
   // -Wmaybe-uninitialized (a false positive).
   Eigen::Matrix<Scalar, M, N> B;
-COOP_UNROLL
+  COOP_UNROLL
   for (int c = 0; c < N; ++c) {
-COOP_UNROLL
+    COOP_UNROLL
     for (int r = 0; r < M; ++r) B(r, c) = R(r, c);
   }
 #endif
-COOP_UNROLL
+  COOP_UNROLL
   for (int c = 0; c < N; ++c) {
-COOP_UNROLL
+    COOP_UNROLL
     for (int r = c; r < N; ++r) {
+#if defined(COOP_PLANNER_COMPACT)
+      // Eigen's dot in its order (the first product, then each next one
+      // added), unrolled: Eigen's own loop spent 4 of its 7 instructions per
+      // product on the loop.
+      Scalar g = B(0, r) * B(0, c);
+      COOP_UNROLL_ALWAYS
+      for (int m = 1; m < M; ++m) g += B(m, r) * B(m, c);
+#else
       const Scalar g = B.col(r).dot(B.col(c));
+#endif
       if constexpr (kAdd) {
         H(r, c) += g;
       } else {
@@ -130,6 +139,28 @@ COOP_UNROLL
       }
     }
   }
+}
+
+/// H += A^T B for K x N matrices A and B (H N x N, every entry). In the
+/// flash-constrained images each entry's sum in Eigen's order (the first
+/// product, then each next one added: the same bits), unrolled: there Eigen's
+/// lazy product, never unrolled, spent most of its instructions on its loops
+/// (measured 2026-12-25). The host keeps Eigen's product.
+template <typename Scalar, int K, int N>
+void addTransposedProduct(const Eigen::Matrix<Scalar, K, N>& A,
+                          const Eigen::Matrix<Scalar, K, N>& B, Eigen::Matrix<Scalar, N, N>& H) {
+#if defined(COOP_PLANNER_COMPACT)
+  for (int c = 0; c < N; ++c) {
+    for (int r = 0; r < N; ++r) {
+      Scalar g = A(0, r) * B(0, c);
+      COOP_UNROLL_ALWAYS
+      for (int k = 1; k < K; ++k) g += A(k, r) * B(k, c);
+      H(r, c) += g;
+    }
+  }
+#else
+  H.noalias() += A.transpose() * B;
+#endif
 }
 
 /// lower(H.topLeft(N, N)) += R^T R for an M x N block R.

@@ -265,7 +265,7 @@ COOP_PLANNER_NOINLINE Eigen::Matrix<Scalar, Model::kDof + 6, 1> kktNewtonStep(
   Jacobian<Scalar, Model> X = B;  // B - J A, then N^-1 (B - J A)
   X.noalias() -= J * A;
   for (int c = 0; c < kDof; ++c) X.col(c) = chol.solve(Vec6<Scalar>(X.col(c)));
-  A.noalias() += J.transpose() * X;
+  addTransposedProduct<Scalar, 6, kDof>(J, X, A);
   const Joints dq = luSolveInPlace<Scalar, kDof>(A, Joints(-F1 - J.transpose() * y));
   Eigen::Matrix<Scalar, kDof + 6, 1> delta;
   delta.template head<kDof>() = dq;

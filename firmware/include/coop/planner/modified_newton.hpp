@@ -18,6 +18,10 @@
 // The factorisation's code: one copy in modifiedNewtonSolve in the
 // flash-constrained builds; out of line on the host, where inlined into the
 // fast LocalOptim's loop its registers spilled (0.6 % more instructions).
+// Its loops are unrolled in every build (COOP_UNROLL_ALWAYS), as
+// FixedCholesky's: rolled, the images spent 2 % more of the M7's cycle on
+// them, for 732 B less flash (measured 2026-12-25). The solves stay rolled
+// there: unrolled they would not fit the 64 KiB.
 #if defined(COOP_PLANNER_COMPACT)
 #define COOP_LDL_FACTOR [[gnu::always_inline]]
 #else
@@ -45,18 +49,18 @@ class ModifiedLdl {
     const Scalar delta = Scalar(1e-6) * std::max(H.diagonal().cwiseAbs().maxCoeff(),
                                                  std::numeric_limits<Scalar>::min());
     bool modified = false;
-    COOP_UNROLL
+    COOP_UNROLL_ALWAYS
     for (int j = 0; j < N; ++j) {
       Scalar dj = H(j, j);
-      COOP_UNROLL
+      COOP_UNROLL_ALWAYS
       for (int k = 0; k < j; ++k) dj -= L_(j, k) * C(j, k);
       const Scalar kept = std::max(std::abs(dj), delta);
       modified = modified || !(dj >= delta);
       d_(j) = kept;
-      COOP_UNROLL
+      COOP_UNROLL_ALWAYS
       for (int i = j + 1; i < N; ++i) {
         Scalar s = H(i, j);
-        COOP_UNROLL
+        COOP_UNROLL_ALWAYS
         for (int k = 0; k < j; ++k) s -= L_(i, k) * C(j, k);
         C(i, j) = s;
         L_(i, j) = s / kept;

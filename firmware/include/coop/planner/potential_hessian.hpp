@@ -369,7 +369,7 @@ COOP_PLANNER_NOINLINE void addTransportGaussNewton(const PlannerWorkspace<Scalar
   } else {
     Wdx.noalias() = W * dx;
   }
-  H.noalias() += ws.J_obj.transpose() * Wdx;
+  addTransposedProduct<Scalar, 6, Model::kDof>(ws.J_obj, Wdx, H);
 }
 
 /// C = d(J_obj^T y)/dq at fixed y (kinematics/jacobian_derivative.hpp), the

@@ -92,7 +92,16 @@ template <typename Scalar, typename Model, typename Column>
   for (std::size_t k = 0; k < last; ++k) {
     const Vec3<Scalar> z = data.frames[k + 1].R.col(2);
     jv[k] = column(k, z);
-    w[k] = S * jv[k] + y.cross(z);
+    const Vec3<Scalar> yz = y.cross(z);
+    // w_k = S Jv_k + y x z_k in scalars, each sum in the order of Eigen's
+    // product in double (the same bits; the host's float product vectorises
+    // in another order: its reference values moved within 2e-7): in the
+    // images Eigen's expression was an out-of-line call per joint with the
+    // expression built on the stack.
+#pragma GCC unroll 3
+    for (int r = 0; r < 3; ++r) {
+      w[k](r) = (S(r, 0) * jv[k](0) + S(r, 1) * jv[k](1) + S(r, 2) * jv[k](2)) + yz(r);
+    }
   }
   for (std::size_t k = 0; k < last; ++k) {
     const auto col_k = static_cast<Eigen::Index>(k);
