@@ -117,21 +117,21 @@ set_tests_properties(cortex_m.${cycle_check} PROPERTIES TIMEOUT 300
 coop_add_memory_test(coop_planner_image 16384 65536)
 # Constant time (issue 6 asks it of the M7; the M4F's counts are the
 # README's figures for that target). The ceiling holds the cycle to 2 % above
-# the largest measured cycle of the default planner (2026-12-25 13:35;
-# Panda: M7 2.99 M, M4F 3.80 M instructions; iiwa 14: M7 2.97 M, M4F
-# 3.77 M): GCC's inlining across the
+# the largest measured cycle of the default planner (2026-12-25 13:40;
+# Panda: M7 2.78 M, M4F 3.42 M instructions; iiwa 14: M7 2.76 M, M4F
+# 3.40 M): GCC's inlining across the
 # image is fragile, and an unrelated header change once added 9 % to the M7
 # cycle unnoticed. Lower it with the README when the cycle gets cheaper.
 if(COOP_MODEL STREQUAL "iiwa14")
   if(COOP_TARGET_SCALAR STREQUAL "float")
-    set(cycle_ceiling 3851000)
+    set(cycle_ceiling 3466000)
   else()
-    set(cycle_ceiling 3028000)
+    set(cycle_ceiling 2812000)
   endif()
 elseif(COOP_TARGET_SCALAR STREQUAL "float")
-  set(cycle_ceiling 3879000)
+  set(cycle_ceiling 3489000)
 else()
-  set(cycle_ceiling 3054000)
+  set(cycle_ceiling 2837000)
 endif()
 add_test(NAME cortex_m.planner_cycle_constant_time
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/count_instructions.sh 1

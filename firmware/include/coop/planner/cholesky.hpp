@@ -25,6 +25,17 @@
 #define COOP_UNROLL COOP_UNROLL_ALWAYS
 #endif
 
+// The triangular solves' loops over the rows are unrolled in every build;
+// in the flash-constrained ones each solve is out of line, one copy per size
+// (their right-hand-side columns stay a loop): inlined and rolled, as
+// before, the M7's cycle took 6 % more instructions in 120 B more flash
+// (measured 2026-12-25).
+#if defined(COOP_PLANNER_COMPACT)
+#define COOP_SUBSTITUTION_LINKAGE __attribute__((noinline))
+#else
+#define COOP_SUBSTITUTION_LINKAGE
+#endif
+
 namespace coop {
 
 /// A = L L^T for a symmetric positive definite N x N matrix (only its lower
@@ -57,14 +68,14 @@ class FixedCholesky {
 
   /// x := L^-1 x, for each column of x.
   template <int Cols>
-  void forwardSubstitute(Eigen::Matrix<Scalar, N, Cols>& x) const {
+  COOP_SUBSTITUTION_LINKAGE void forwardSubstitute(Eigen::Matrix<Scalar, N, Cols>& x) const {
     static_assert(Cols > 0, "a fixed number of right-hand sides");
     COOP_UNROLL
     for (int c = 0; c < Cols; ++c) {
-      COOP_UNROLL
+      COOP_UNROLL_ALWAYS
       for (int i = 0; i < N; ++i) {
         Scalar s = x(i, c);
-        COOP_UNROLL
+        COOP_UNROLL_ALWAYS
         for (int k = 0; k < i; ++k) s -= L_(i, k) * x(k, c);
         x(i, c) = s * inv_diag_(i);
       }
@@ -72,11 +83,11 @@ class FixedCholesky {
   }
 
   /// x := L^-T x.
-  void backSubstitute(Vector& x) const {
-    COOP_UNROLL
+  COOP_SUBSTITUTION_LINKAGE void backSubstitute(Vector& x) const {
+    COOP_UNROLL_ALWAYS
     for (int i = N - 1; i >= 0; --i) {
       Scalar s = x(i);
-      COOP_UNROLL
+      COOP_UNROLL_ALWAYS
       for (int k = i + 1; k < N; ++k) s -= L_(k, i) * x(k);
       x(i) = s * inv_diag_(i);
     }

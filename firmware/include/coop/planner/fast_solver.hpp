@@ -314,14 +314,19 @@ Scalar obstaclePotential(const Params<Scalar, Model>& pe, const PlannerWorkspace
   }
   for (int j = first_poi; j < kPoiCount; ++j) obs += per_poi(j);
 #else
-  using SlotArray = typename PlannerWorkspace<Scalar, Model>::SlotArray;
+  // The kernels on one slot at a time, summed as they go: the host's order
+  // (each POI's sum in slot order, then the POIs'), without the per-slot
+  // arrays.
+  constexpr int kSlots = PlannerWorkspace<Scalar, Model>::kSlots;
   for (int j = first_poi; j < kPoiCount; ++j) {
     const Vec3<Scalar> x = poiAt(ws, j);
-    const SlotArray r = elementwise::apply<SlotArray>(
-        DistanceFromObstacle{}, x.x() - ws.ox, x.y() - ws.oy, x.z() - ws.oz, ws.ux, ws.uy, ws.uz);
-    obs += (ws.in_use *
-            elementwise::apply<SlotArray>(SmoothObstaclePotential{}, r, pe.r_obs, pe.obstacle_band))
-               .sum();
+    Scalar per_poi = Scalar(0);
+    for (int n = 0; n < kSlots; ++n) {
+      const Scalar r = DistanceFromObstacle{}(x.x() - ws.ox(n), x.y() - ws.oy(n), x.z() - ws.oz(n),
+                                              ws.ux(n), ws.uy(n), ws.uz(n));
+      per_poi += ws.in_use(n) * SmoothObstaclePotential{}(r, pe.r_obs, pe.obstacle_band);
+    }
+    obs += per_poi;
   }
 #endif
   return obs;

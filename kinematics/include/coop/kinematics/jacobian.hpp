@@ -12,6 +12,22 @@ using Jacobian = Eigen::Matrix<Scalar, 6, Model::kDof>;  // 6 x kDof: linear; an
 template <typename Scalar, typename Model = PandaModel>
 using LinearJacobian = Eigen::Matrix<Scalar, 3, Model::kDof>;  // 3 x kDof
 
+namespace detail {
+/// out(row .. row + 2) = z x (p - o) for frame f's axis z and origin o, in
+/// scalars, in Eigen's cross product's order (the same bits): in the images
+/// Eigen's result was a temporary copied into the column.
+template <typename Scalar, typename Out>
+[[gnu::always_inline]] inline void axisCrossOffset(const Transform<Scalar>& f,
+                                                   const Vec3<Scalar>& p, Out& out, int col) {
+  const Scalar dx = p(0) - f.p(0);
+  const Scalar dy = p(1) - f.p(1);
+  const Scalar dz = p(2) - f.p(2);
+  out(0, col) = f.R(1, 2) * dz - f.R(2, 2) * dy;
+  out(1, col) = f.R(2, 2) * dx - f.R(0, 2) * dz;
+  out(2, col) = f.R(0, 2) * dy - f.R(1, 2) * dx;
+}
+}  // namespace detail
+
 /// 6 x kDof Jacobian of base-frame point p moved by joints 1..last_joint.
 /// Precondition: forwardKinematics(data, q) was called; 1 <= last_joint <= kDof.
 template <typename Scalar, typename Model>
@@ -35,8 +51,7 @@ void pointLinearJacobian(const KinematicsData<Scalar, Model>& data, int last_joi
                          const Vec3<Scalar>& p, LinearJacobian<Scalar, Model>& Jv) {
   for (int i = 0; i < Model::kDof; ++i) {
     if (i < last_joint) {
-      const Transform<Scalar>& f = data.frames[static_cast<std::size_t>(i + 1)];
-      Jv.col(i) = f.R.col(2).cross(p - f.p);
+      detail::axisCrossOffset(data.frames[static_cast<std::size_t>(i + 1)], p, Jv, i);
     } else {
       Jv.col(i).setZero();
     }
