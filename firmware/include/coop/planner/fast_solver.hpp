@@ -293,8 +293,8 @@ struct LimitTerm {
 /// add exact zeros; else the occupied ones, which come first): each POI's
 /// sum runs in slot order either way, so the fixed work and the early exit
 /// give the same P. Flash-constrained builds (COOP_PLANNER_COMPACT: the
-/// Cortex-M images, which run the fixed work) take a POI at a time, every
-/// slot at once, which is smaller code there.
+/// Cortex-M images, which run the fixed work) take a POI at a time and, for
+/// it, one slot at a time, which is smaller code there.
 template <typename Scalar, typename Model>
 Scalar obstaclePotential(const Params<Scalar, Model>& pe, const PlannerWorkspace<Scalar, Model>& ws,
                          int first_poi) {

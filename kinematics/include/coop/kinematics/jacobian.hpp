@@ -13,9 +13,9 @@ template <typename Scalar, typename Model = PandaModel>
 using LinearJacobian = Eigen::Matrix<Scalar, 3, Model::kDof>;  // 3 x kDof
 
 namespace detail {
-/// out(row .. row + 2) = z x (p - o) for frame f's axis z and origin o, in
-/// scalars, in Eigen's cross product's order (the same bits): in the images
-/// Eigen's result was a temporary copied into the column.
+/// Rows 0-2 of out's column col = z x (p - o), for frame f's axis z and
+/// origin o, in scalars, in Eigen's cross product's order (the same bits):
+/// in the images Eigen's result was a temporary copied into the column.
 template <typename Scalar, typename Out>
 [[gnu::always_inline]] inline void axisCrossOffset(const Transform<Scalar>& f,
                                                    const Vec3<Scalar>& p, Out& out, int col) {
