@@ -108,6 +108,24 @@ class FixedCholesky {
   Vector inv_diag_ = Vector::Zero();
 };
 
+#if defined(COOP_PLANNER_COMPACT)
+namespace detail {
+/// Column r of A dotted with column c of B (K rows each) in Eigen's order with
+/// its unrolling off (the first product, then each next one added: the same
+/// bits), unrolled: the flash-constrained images' form of the small products
+/// below, where Eigen's own loop spent 4 of its 7 instructions per product
+/// on the loop (measured 2026-12-25).
+template <int K, typename ADerived, typename BDerived>
+[[gnu::always_inline]] inline typename ADerived::Scalar columnDot(const ADerived& A, int r,
+                                                                  const BDerived& B, int c) {
+  typename ADerived::Scalar g = A(0, r) * B(0, c);
+  COOP_UNROLL_ALWAYS
+  for (int k = 1; k < K; ++k) g += A(k, r) * B(k, c);
+  return g;
+}
+}  // namespace detail
+#endif
+
 /// lower(H.topLeft(N, N)) += R^T R (kAdd) or = R^T R, for an M x N block R
 /// (the upper triangle is not touched).
 template <typename Scalar, int M, int N, bool kAdd, typename RDerived, typename HDerived>
@@ -134,12 +152,7 @@ void gramLower(const Eigen::MatrixBase<RDerived>& R, Eigen::MatrixBase<HDerived>
     COOP_UNROLL
     for (int r = c; r < N; ++r) {
 #if defined(COOP_PLANNER_COMPACT)
-      // Eigen's dot in its order (the first product, then each next one
-      // added), unrolled: Eigen's own loop spent 4 of its 7 instructions per
-      // product on the loop.
-      Scalar g = B(0, r) * B(0, c);
-      COOP_UNROLL_ALWAYS
-      for (int m = 1; m < M; ++m) g += B(m, r) * B(m, c);
+      const Scalar g = detail::columnDot<M>(B, r, B, c);
 #else
       const Scalar g = B.col(r).dot(B.col(c));
 #endif
@@ -152,22 +165,16 @@ void gramLower(const Eigen::MatrixBase<RDerived>& R, Eigen::MatrixBase<HDerived>
   }
 }
 
-/// H += A^T B for K x N matrices A and B (H N x N, every entry). In the
-/// flash-constrained images each entry's sum in Eigen's order (the first
-/// product, then each next one added: the same bits), unrolled: there Eigen's
-/// lazy product, never unrolled, spent most of its instructions on its loops
-/// (measured 2026-12-25). The host keeps Eigen's product.
+/// H += A^T B for K x N matrices A and B (H N x N, every entry): in the
+/// flash-constrained images an unrolled columnDot per entry (Eigen's lazy
+/// product, never unrolled there, spent most of its instructions on its
+/// loops); the host keeps Eigen's product.
 template <typename Scalar, int K, int N>
 void addTransposedProduct(const Eigen::Matrix<Scalar, K, N>& A,
                           const Eigen::Matrix<Scalar, K, N>& B, Eigen::Matrix<Scalar, N, N>& H) {
 #if defined(COOP_PLANNER_COMPACT)
   for (int c = 0; c < N; ++c) {
-    for (int r = 0; r < N; ++r) {
-      Scalar g = A(0, r) * B(0, c);
-      COOP_UNROLL_ALWAYS
-      for (int k = 1; k < K; ++k) g += A(k, r) * B(k, c);
-      H(r, c) += g;
-    }
+    for (int r = 0; r < N; ++r) H(r, c) += detail::columnDot<K>(A, r, B, c);
   }
 #else
   H.noalias() += A.transpose() * B;
